@@ -10,9 +10,11 @@
 namespace isph {
 
 struct GeometryBlock {
-  enum class Type { fluid_box, wall_box, tank };
+  enum class Type { fluid_box, wall_box, tank, wall_polyline };
   Type type = Type::fluid_box;
-  std::vector<double> min, max;       ///< corners of the box (for a tank: of its interior)
+  std::vector<double> min, max;       ///< corners of the box (for a tank: of its interior); polyline: its bounds
+  std::vector<std::vector<double>> points;  ///< wall_polyline (2D): vertices, solid on `side` of the direction
+  std::string side = "right";              ///< wall_polyline: side of the polyline the solid lies on
   std::vector<double> velocity;       ///< fluid_box: initial velocity
   /// fluid_box: optional sinusoidal free surface, top at max[up] + amplitude cos(2 pi x / wavelength + phase)
   bool has_surface_wave = false;

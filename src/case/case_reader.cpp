@@ -104,14 +104,37 @@ void read_geometry(YamlMapReader& root, Case& c) {
   for (auto& block : root.list_of_maps("geometry")) {
     GeometryBlock g;
     g.line = block.line();
-    const std::string type = block.get_choice("type", "", {"fluid_box", "wall_box", "tank"});
-    g.type = type == "fluid_box" ? GeometryBlock::Type::fluid_box
+    const std::string type = block.get_choice("type", "", {"fluid_box", "wall_box", "tank", "wall_polyline"});
+    g.type = type == "fluid_box"  ? GeometryBlock::Type::fluid_box
              : type == "wall_box" ? GeometryBlock::Type::wall_box
-                                  : GeometryBlock::Type::tank;
-    g.min = block.require_vector("min", c.dimension);
-    g.max = block.require_vector("max", c.dimension);
-    for (int d = 0; d < c.dimension; ++d)
-      if (!(g.max[d] > g.min[d])) block.fail("max", "must exceed 'min' in every component");
+             : type == "tank"     ? GeometryBlock::Type::tank
+                                  : GeometryBlock::Type::wall_polyline;
+    if (g.type == GeometryBlock::Type::wall_polyline) {
+      if (c.dimension != 2) block.fail("type", "wall_polyline is available in 2D only");
+      const YAML::Node node = block.raw("points");
+      if (!node.IsSequence() || node.size() < 2) block.fail("points", "expected a list of at least two [x, y] points");
+      for (const auto& item : node) {
+        if (!item.IsSequence() || item.size() != 2) block.fail("points", "every point must be a list [x, y]");
+        std::vector<double> xy;
+        for (const auto& v : item) xy.push_back(block.number("points", v));
+        if (!g.points.empty() && xy == g.points.back()) block.fail("points", "two consecutive points coincide");
+        g.points.push_back(xy);
+      }
+      g.side = block.get_choice("side", "right", {"right", "left"});
+      g.min = g.max = g.points.front();
+      for (const auto& xy : g.points)
+        for (int d = 0; d < 2; ++d) {
+          g.min[d] = std::min(g.min[d], xy[d]);
+          g.max[d] = std::max(g.max[d], xy[d]);
+        }
+      g.layers = static_cast<int>(block.get_int("layers", 0));
+      if (g.layers < 0 || g.layers > 20) block.fail("layers", "must be between 0 (automatic) and 20");
+    } else {
+      g.min = block.require_vector("min", c.dimension);
+      g.max = block.require_vector("max", c.dimension);
+      for (int d = 0; d < c.dimension; ++d)
+        if (!(g.max[d] > g.min[d])) block.fail("max", "must exceed 'min' in every component");
+    }
     if (g.type == GeometryBlock::Type::fluid_box) {
       g.velocity = block.get_vector("velocity", c.dimension, std::vector<double>(c.dimension, 0.0));
       if (block.has("surface_wave")) {

@@ -19,6 +19,7 @@ const char* block_type_name(GeometryBlock::Type t) {
     case GeometryBlock::Type::fluid_box: return "fluid_box";
     case GeometryBlock::Type::wall_box: return "wall_box";
     case GeometryBlock::Type::tank: return "tank";
+    case GeometryBlock::Type::wall_polyline: return "wall_polyline";
   }
   return "";
 }
@@ -107,10 +108,18 @@ std::string case_to_yaml(const Case& c) {
   for (const auto& g : c.geometry) {
     e << YAML::BeginMap;
     e << YAML::Key << "type" << YAML::Value << block_type_name(g.type);
-    e << YAML::Key << "min" << YAML::Value;
-    emit_vector(e, g.min);
-    e << YAML::Key << "max" << YAML::Value;
-    emit_vector(e, g.max);
+    if (g.type == GeometryBlock::Type::wall_polyline) {
+      e << YAML::Key << "points" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const auto& xy : g.points) emit_vector(e, xy);
+      e << YAML::EndSeq;
+      e << YAML::Key << "side" << YAML::Value << g.side;
+      e << YAML::Key << "layers" << YAML::Value << g.layers;
+    } else {
+      e << YAML::Key << "min" << YAML::Value;
+      emit_vector(e, g.min);
+      e << YAML::Key << "max" << YAML::Value;
+      emit_vector(e, g.max);
+    }
     if (g.type == GeometryBlock::Type::fluid_box) {
       e << YAML::Key << "velocity" << YAML::Value;
       emit_vector(e, g.velocity);

@@ -39,6 +39,11 @@ class YamlMapReader {
   /// A list of exactly `n` booleans, returned as 0/1.
   std::vector<int> get_bool_vector(const std::string& key, int n, const std::vector<int>& fallback);
 
+  /// The node under `key` (marking it read), for structures the typed getters do not cover.
+  YAML::Node raw(const std::string& key) { return child(key); }
+  /// A finite number from a node found under `key` (for messages).
+  double number(const std::string& key, const YAML::Node& node) const { return to_double(key, node); }
+
   /// A nested mapping (an empty one when the key is absent).
   YamlMapReader map(const std::string& key);
   /// A list of mappings (empty when absent).

@@ -51,10 +51,70 @@ int tank_layers(const Case& c, const GeometryBlock& g) {
 
 std::string at(const Case& c, const GeometryBlock& g) { return c.source + ":" + std::to_string(g.line); }
 
+/// A polyline segment, with its unit tangent and the unit normal pointing into the solid.
+struct Segment {
+  Vec<2> a, b, tangent, solid_normal;
+  double length;
+};
+
+std::vector<Segment> polyline_segments(const GeometryBlock& g) {
+  std::vector<Segment> segments;
+  for (std::size_t k = 0; k + 1 < g.points.size(); ++k) {
+    Segment s;
+    s.a = Vec<2>(g.points[k][0], g.points[k][1]);
+    s.b = Vec<2>(g.points[k + 1][0], g.points[k + 1][1]);
+    s.length = (s.b - s.a).norm();
+    s.tangent = (s.b - s.a) / s.length;
+    // Right of the direction of travel is (t_y, -t_x).
+    s.solid_normal = g.side == "right" ? Vec<2>(s.tangent[1], -s.tangent[0]) : Vec<2>(-s.tangent[1], s.tangent[0]);
+    segments.push_back(s);
+  }
+  return segments;
+}
+
+/// Signed distance from x to a polyline, positive on the fluid side (from the nearest segment).
+double signed_distance(const std::vector<Segment>& segments, const Vec<2>& x) {
+  double best = std::numeric_limits<double>::infinity(), sign = 1.0;
+  for (const auto& s : segments) {
+    const double along = std::clamp((x - s.a).dot(s.tangent), 0.0, s.length);
+    const Vec<2> foot = s.a + along * s.tangent;
+    const double d = (x - foot).norm();
+    if (d < best) {
+      best = d;
+      sign = (x - foot).dot(s.solid_normal) > 0.0 ? -1.0 : 1.0;
+    }
+  }
+  return sign * best;
+}
+
 /// Call f(point, is_wall) for every lattice point of a block.
 template <int Dim, class F>
 void for_each_block_point(const Case& c, const GeometryBlock& g, F&& f) {
   const double dx = c.particle_spacing;
+  if constexpr (Dim == 2) {
+    if (g.type == GeometryBlock::Type::wall_polyline) {
+      // Layers of wall particles along the wall normal: on each segment, n = round(L/dx) particles evenly spaced
+      // along it, repeated at depths (m + 1/2) dx into the solid. At a concave vertex the layers of two segments
+      // overlap; a point closer than dx/2 to one already placed on an earlier segment is skipped.
+      const int layers = tank_layers(c, g);
+      std::vector<Vec<2>> placed;
+      for (const auto& s : polyline_segments(g)) {
+        const auto n = std::max(1LL, static_cast<long long>(std::llround(s.length / dx)));
+        const std::size_t first_of_segment = placed.size();
+        for (int m = 0; m < layers; ++m)
+          for (long long k = 0; k < n; ++k) {
+            const Vec<2> x = s.a + ((static_cast<double>(k) + 0.5) * s.length / n) * s.tangent +
+                             ((m + 0.5) * dx) * s.solid_normal;
+            bool clash = false;
+            for (std::size_t q = 0; q < first_of_segment && !clash; ++q) clash = (placed[q] - x).norm() < 0.5 * dx;
+            if (clash) continue;
+            placed.push_back(x);
+            f(x, true);
+          }
+      }
+      return;
+    }
+  }
   std::vector<std::vector<Coord>> axes(Dim);
   for (int d = 0; d < Dim; ++d) {
     if (g.type == GeometryBlock::Type::tank) {
@@ -204,6 +264,31 @@ Scene<Dim> build_scene(const Case& c) {
                        "): it holds no particle");
     fluid_lo = std::min(fluid_lo, g.min[Dim - 1]);
     fluid_hi = std::max(fluid_hi, g.max[Dim - 1]);  // still-water level for a wavy surface
+  }
+
+  // Polyline walls carve the fluid: fluid on the solid side, or closer than dx/2 to the wall line, is removed, so the
+  // fluid fills up to the wall face with the first fluid particles about dx/2 from it (like the first wall layer).
+  if constexpr (Dim == 2) {
+    std::vector<char> keep(p.size(), 1);
+    bool carved = false;
+    for (const auto& g : c.geometry) {
+      if (g.type != GeometryBlock::Type::wall_polyline) continue;
+      const auto segments = polyline_segments(g);
+      for (std::size_t i = n_wall; i < p.size(); ++i)
+        if (signed_distance(segments, p.position[i]) < 0.5 * dx * (1.0 - 1e-9)) {
+          keep[i] = 0;
+          carved = true;
+        }
+    }
+    if (carved) {
+      std::vector<int> blocks;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (keep[i]) blocks.push_back(block_of_particle[i]);
+      p.compact(keep);
+      block_of_particle = blocks;
+      // Ids stay contiguous: renumber the fluid after the walls.
+      for (std::size_t i = n_wall; i < p.size(); ++i) p.id[i] = static_cast<std::int64_t>(i);
+    }
   }
   scene.fluid_height = fluid_hi - fluid_lo;
   scene.fluid_top = fluid_hi;

@@ -49,3 +49,53 @@ foreach(check restart sigterm sigkill)
                    ${CMAKE_CURRENT_BINARY_DIR}/robustness_${check} ${PROJECT_SOURCE_DIR}/cases/dam_break.yaml)
   set_tests_properties(robustness_${check} PROPERTIES LABELS robustness TIMEOUT 600)
 endforeach()
+
+# ---------------------------------------------------------------------------------------------------------------
+# Fast versions of the validation cases (docs/validation.md, which tools/validate writes from the full runs). The
+# checks are in check_validation.py, which uses the measures of tools/validation/ and states every tolerance and
+# where it comes from.
+
+# isph_validation_test(NAME CHECK CASE [ARGS isph args...] [CHECK_ARGS "space separated"]): run the case into a
+# fresh directory, then `check_validation.py CHECK OUT_DIR CHECK_ARGS...`.
+function(isph_validation_test name check case)
+  cmake_parse_arguments(T "" "CHECK_ARGS" "ARGS" ${ARGN})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1
+                   ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh $<TARGET_FILE:isph> ${ISPH_PYTHON}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_validation.py ${out} ${check} "${T_CHECK_ARGS}"
+                   ${PROJECT_SOURCE_DIR}/${case} ${T_ARGS})
+  set_tests_properties(${name} PROPERTIES LABELS validation TIMEOUT 300)
+endfunction()
+
+# Poiseuille and Couette at the case files' resolution dx = L/40, short: the transient profiles of Morris et al.
+# (t = 0.0225, 0.045, 0.1125 s) within 1% of the series solution (the issue's tolerance, at the resolution it is
+# set for).
+isph_validation_test(poiseuille_transient channel cases/poiseuille.yaml
+                     ARGS --set time.end=0.1125 CHECK_ARGS "poiseuille 0.0225 0.045 0.1125")
+isph_validation_test(couette_transient channel cases/couette.yaml
+                     ARGS --set time.end=0.1125 CHECK_ARGS "couette 0.0225 0.045 0.1125")
+
+# The steady state (t = 1 s) on a coarse lattice, dx = L/20, with the same 1% tolerance: the layout of the case
+# files scaled to dx (tools/validation/channel.py, resolution_overrides(20): period 10 dx, plates 3 layers).
+set(isph_channel_l20 --set particle_spacing=5e-05 "--set" "domain.max=[0.0005, 1.5e-3]"
+    "--set" "geometry.0.min=[0.0, -0.00015]" "--set" "geometry.0.max=[0.0005, 0.0]"
+    "--set" "geometry.1.min=[0.0, 0.001]" "--set" "geometry.1.max=[0.0005, 0.00115]"
+    "--set" "geometry.2.max=[0.0005, 0.001]")
+isph_validation_test(poiseuille_steady_coarse channel cases/poiseuille.yaml
+                     ARGS ${isph_channel_l20} CHECK_ARGS "poiseuille 1.0")
+isph_validation_test(couette_steady_coarse channel cases/couette.yaml
+                     ARGS ${isph_channel_l20} CHECK_ARGS "couette 1.0")
+
+# Standing wave at twice the case's spacing (dx = 0.02 m, 5000 particles) for three linear periods: the period at
+# the wall gauge within 2% of linear theory (the issue's tolerance).
+isph_validation_test(standing_wave_coarse standing_wave cases/standing_wave.yaml
+                     ARGS --set particle_spacing=0.02 --set time.end=3.5)
+
+# Hydrostatic tank for the full 10 s at the case's dx = 5 mm and depth 0.5 m, but 0.2 m wide instead of 1 m: pressure
+# within 1% of rho g (H - y), max speed below 1e-3 sqrt(g H), mean drift below 0.1 dx (the issue's tolerances).
+isph_validation_test(hydrostatic_10s_narrow hydrostatic cases/hydrostatic.yaml
+                     ARGS --set time.end=10 --set time.output_interval=1
+                          "--set" "geometry.0.max=[0.2, 0.7]" "--set" "geometry.1.max=[0.2, 0.5]"
+                          "--set" "probes=[{name: bottom, position: [0.1, 0.0]}]"
+                     CHECK_ARGS "0.5")

@@ -1,0 +1,87 @@
+#!/usr/bin/python3
+"""Checks of the fast (coarse or short) versions of the validation cases, used by ctest
+(tests/integration/CMakeLists.txt). The measures are those of tools/validate (tools/validation/), so the tests and
+docs/validation.md measure the same thing. The argument order (check, output directory, ...) is the one
+run_and_check.sh uses.
+
+  check_validation.py channel DIR CASE T1 [T2 ...]   relative L2 error of the profile against the series solution
+                                                     below 1% at each time T (CASE: poiseuille or couette)
+  check_validation.py standing_wave DIR              period at the gauge x0 within 2% of linear theory
+  check_validation.py hydrostatic DIR H              after the last frame: pressure L2 error below 1%, max speed
+                                                     below 1e-3 sqrt(g H), mean particle drift below 0.1 dx
+
+Every tolerance is stated next to its check with where it comes from.
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+
+from validation import channel, hydrostatic, isph_io, standing_wave  # noqa: E402
+
+
+def fail(message):
+    print("FAIL:", message)
+    sys.exit(1)
+
+
+def check_channel(case, directory, times):
+    rows = channel.errors(case, directory, times)
+    for r in rows:
+        print(f"{case}: t = {r['time']:g} s: relative L2 error {100 * r['l2']:.3f}%, max |v_y| {r['max_vy']:.2e} "
+              f"of the reference speed, max vertical displacement {r['max_dy']:.2e} dx")
+    for r in rows:
+        # 1%: the validation issue's acceptance tolerance for the velocity profiles (Morris et al. 1997 set-up).
+        if not r["l2"] < 0.01:
+            fail(f"{case}: relative L2 error {100 * r['l2']:.3f}% >= 1% at t = {r['time']:g} s")
+        # The flow must stay parallel: a vertical velocity of 1% of the flow speed would be a broken wall or
+        # pressure solve (measured: below 2e-3 at L/10 .. L/80, docs/validation.md).
+        if not r["max_vy"] < 0.01:
+            fail(f"{case}: |v_y| reaches {r['max_vy']:.2e} of the reference speed at t = {r['time']:g} s")
+
+
+def check_standing_wave(directory):
+    t, e = standing_wave.gauge_signal(directory)
+    T0 = standing_wave.linear_period()
+    window = t <= standing_wave.PERIODS * T0 + 1e-12
+    if t[-1] < standing_wave.PERIODS * T0:
+        fail(f"the run ends at {t[-1]} s, before {standing_wave.PERIODS} linear periods ({3 * T0:.3f} s)")
+    T = standing_wave.fitted_period(t[window], e[window])
+    error = T / T0 - 1.0
+    print(f"standing wave: period {T:.4f} s at the gauge x0, linear theory {T0:.4f} s ({100 * error:+.2f}%)")
+    # 2%: the validation issue's acceptance tolerance for the period against linear theory.
+    if not abs(error) < 0.02:
+        fail(f"period {T:.4f} s differs from linear theory {T0:.4f} s by {100 * error:+.2f}% (>= 2%)")
+
+
+def check_hydrostatic(directory, depth):
+    files = isph_io.frame_files(directory)
+    dx = isph_io.config_number(directory, "particle_spacing")
+    first = isph_io.load_frame(files[0])
+    last = isph_io.load_frame(files[-1])
+    m = hydrostatic.measure(last, first, dx, depth)
+    print(f"hydrostatic: t = {m['time']:g} s: pressure L2 error {100 * m['l2']:.3f}% (first-order offset "
+          f"{100 * hydrostatic.first_order_offset(dx, depth):.3f}%), max speed {m['max_speed_ratio']:.2e} sqrt(g H), "
+          f"mean drift {m['mean_drift']:.2e} dx, max drift {m['max_drift']:.2e} dx")
+    # 1%: the issue's tolerance. With p = 0 on the top particle row the known first-order error is
+    # (dx/2) sqrt(3)/H (0.87% at dx = 5 mm, H = 0.5 m; docs/theory.md), so this holds only for dx <= 5.7 mm.
+    if not m["l2"] < 0.01:
+        fail(f"pressure L2 error {100 * m['l2']:.3f}% >= 1%")
+    # 1e-3 sqrt(g H): the issue's tolerance on the largest speed of water at rest.
+    if not m["max_speed_ratio"] < 1e-3:
+        fail(f"max speed {m['max_speed_ratio']:.2e} sqrt(g H) >= 1e-3 sqrt(g H)")
+    # 0.1 dx: the issue's tolerance on the mean particle drift.
+    if not m["mean_drift"] < 0.1:
+        fail(f"mean particle drift {m['mean_drift']:.3e} dx >= 0.1 dx")
+
+
+if __name__ == "__main__":
+    what = sys.argv[1]
+    if what == "channel":
+        check_channel(sys.argv[3], sys.argv[2], [float(t) for t in sys.argv[4:]])
+    elif what == "standing_wave":
+        check_standing_wave(sys.argv[2])
+    elif what == "hydrostatic":
+        check_hydrostatic(sys.argv[2], float(sys.argv[3]))
+    else:
+        sys.exit(f"unknown check {what}")

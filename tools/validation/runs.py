@@ -1,0 +1,83 @@
+"""The validation runs: which case, at which settings, into which directory; run them on a pool of processes."""
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+from . import channel
+
+# Runs are listed longest first so that a pool of two finishes them in about the time of the longest chain.
+CHANNEL_RESOLUTIONS = (10, 20, 40, 80)   # particles between the plates; 40 is the case files' default
+DEFAULT_RESOLUTION = 40
+CONVERGED_PPE = ["--set", "pressure_solver.atol=1e-50",
+                 "-ppe_pc_hypre_boomeramg_relax_type_coarse", "symmetric-SOR/Jacobi"]
+
+
+class Run:
+    def __init__(self, name, case, args=(), note=""):
+        self.name = name            # output subdirectory and key
+        self.case = case            # path relative to the repository root
+        self.args = list(args)      # extra isph arguments (--set ..., PETSc options)
+        self.note = note
+        self.seconds = None         # wall time measured here
+        self.returncode = None
+        self.error = ""
+
+    def command(self, isph, out):
+        return [isph, "run", self.case, "--out", os.path.join(out, self.name), *self.args]
+
+    def shell_command(self, out):
+        """The command a user types from the repository root to repeat this run."""
+        def quote(a):
+            return f"'{a}'" if any(c in a for c in " []{},") else a
+        return " ".join(quote(a) for a in ["build/isph", "run", self.case, "--out", f"{out}/{self.name}",
+                                            *self.args])
+
+
+def all_runs():
+    runs = []
+    for case in channel.CASES:
+        for n in sorted(CHANNEL_RESOLUTIONS, reverse=True):
+            if n == DEFAULT_RESOLUTION:
+                runs.append(Run(f"{case}_{n}", f"cases/{case}.yaml", note="the case file as it is"))
+            else:
+                runs.append(Run(f"{case}_{n}", f"cases/{case}.yaml", channel.resolution_overrides(n),
+                                note=f"dx = L/{n}"))
+        # The default kernel of isph (Wendland C2, h = 1.3 dx) at the default resolution, for comparison.
+        runs.append(Run(f"{case}_{DEFAULT_RESOLUTION}_wendland", f"cases/{case}.yaml",
+                        ["--set", "kernel.type=wendland_c2"], note="default kernel"))
+        # The pressure solve without the case files' atol workaround, converged to the default rtol: BoomerAMG
+        # with a relaxation on the coarsest level instead of Gaussian elimination, with which CG does not break
+        # down on the pure-Neumann PPE (docs/validation.md, "Solver problems").
+        runs.append(Run(f"{case}_{DEFAULT_RESOLUTION}_converged", f"cases/{case}.yaml",
+                        CONVERGED_PPE, note="PPE converged to rtol, no atol"))
+    runs.append(Run("standing_wave", "cases/standing_wave.yaml", note="the case file as it is"))
+    runs.append(Run("hydrostatic", "cases/hydrostatic.yaml",
+                    ["--set", "time.end=10", "--set", "time.output_interval=0.5"], note="run for 10 s"))
+    # Longest first (measured wall times on one core, roughly): L/80 channels, standing wave, hydrostatic.
+    order = {"poiseuille_80": 0, "couette_80": 1, "standing_wave": 2, "hydrostatic": 3}
+    runs.sort(key=lambda r: order.get(r.name, 10))
+    return runs
+
+
+def execute(runs, isph, out, jobs, log=sys.stdout):
+    """Run every case with OMP_NUM_THREADS=1 (one core per run), `jobs` runs at a time."""
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+
+    def one(run):
+        os.makedirs(os.path.join(out, run.name), exist_ok=True)
+        start = time.monotonic()
+        with open(os.path.join(out, run.name + ".log"), "w") as f:
+            proc = subprocess.run(run.command(isph, out), stdout=f, stderr=subprocess.STDOUT, env=env)
+        run.seconds = time.monotonic() - start
+        run.returncode = proc.returncode
+        if proc.returncode != 0:
+            with open(os.path.join(out, run.name + ".log")) as f:
+                run.error = f.read()[-2000:]
+        print(f"  {run.name:28s} {'ok' if proc.returncode == 0 else 'FAILED (status %d)' % proc.returncode}"
+              f"  {run.seconds:7.1f} s", file=log, flush=True)
+        return run
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        list(pool.map(one, runs))

@@ -1,0 +1,112 @@
+"""Standing wave in a closed tank (cases/standing_wave.yaml): period and amplitude at the wall gauge x = 0 against
+linear theory."""
+import os
+
+import numpy as np
+
+from . import isph_io, reference
+
+G = 9.81
+DEPTH = 1.0          # still-water depth H (m)
+AMPLITUDE = 0.1      # initial surface elevation 0.1 cos(pi x) (m)
+K = np.pi            # wavenumber (1/m): wavelength 2 m
+NU = 1.0e-6          # kinematic viscosity of the case (m^2/s)
+GAUGE = "x0"         # the gauge on the wall x = 0, an antinode of cos(pi x)
+PERIODS = 3          # periods analysed
+
+
+def linear_period():
+    return reference.standing_wave_period(G, K, DEPTH)
+
+
+def linear_signal(t):
+    """Linear theory at x = 0: A cos(omega t) exp(-2 nu k^2 t)."""
+    omega = 2.0 * np.pi / linear_period()
+    return AMPLITUDE * np.cos(omega * t) * reference.viscous_decay(t, NU, K)
+
+
+def gauge_signal(directory, name=GAUGE):
+    g = isph_io.read_csv(os.path.join(directory, "gauges.csv"))
+    return g["time"], g[name] - DEPTH
+
+
+def _harmonic_fit(t, e, omega, gamma=0.0):
+    """Least-squares fit of c0 + exp(-gamma t) (a cos(omega t) + b sin(omega t)); returns (residual, c0, a, b)."""
+    damp = np.exp(-gamma * t)
+    basis = np.column_stack([np.ones_like(t), damp * np.cos(omega * t), damp * np.sin(omega * t)])
+    coef, *_ = np.linalg.lstsq(basis, e, rcond=None)
+    return float(np.sum((basis @ coef - e) ** 2)), coef[0], coef[1], coef[2]
+
+
+def fitted_period(t, e):
+    """Period of the single harmonic (with a mean level) that fits the signal best in least squares: a scan of
+    omega over +-20% of linear theory in steps of 1e-4, then a golden-section refinement."""
+    omega0 = 2.0 * np.pi / linear_period()
+    grid = omega0 * np.linspace(0.8, 1.2, 4001)
+    res = [_harmonic_fit(t, e, w)[0] for w in grid]
+    k = int(np.argmin(res))
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
+    phi = (np.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(60):
+        a, b = hi - phi * (hi - lo), lo + phi * (hi - lo)
+        if _harmonic_fit(t, e, a)[0] < _harmonic_fit(t, e, b)[0]:
+            hi = b
+        else:
+            lo = a
+    return 2.0 * np.pi / (0.5 * (lo + hi))
+
+
+def crossing_period(t, e):
+    """Period from the zero crossings of the elevation: twice the mean spacing between the first and the last
+    crossing (linear interpolation between samples)."""
+    s = np.sign(e)
+    idx = np.where(s[:-1] * s[1:] < 0)[0]
+    tc = t[idx] - e[idx] * (t[idx + 1] - t[idx]) / (e[idx + 1] - e[idx])
+    if len(tc) < 3:
+        return float("nan"), tc
+    return 2.0 * (tc[-1] - tc[0]) / (len(tc) - 1), tc
+
+
+def decay_rate(t, e, period):
+    """gamma of the best fit c0 + exp(-gamma t) (a cos + b sin)(2 pi t / period): scan of gamma in [-0.5, 0.5] 1/s."""
+    omega = 2.0 * np.pi / period
+    gammas = np.linspace(-0.5, 0.5, 10001)
+    res = [_harmonic_fit(t, e, omega, g)[0] for g in gammas]
+    return float(gammas[int(np.argmin(res))])
+
+
+def _per_period(t, e, period, n_periods=PERIODS):
+    """Crest, trough, half height and first-harmonic amplitude in each window [(n-1) T, n T], with linear theory
+    at the window's centre."""
+    omega = 2.0 * np.pi / period
+    rows = []
+    for n in range(n_periods):
+        m = (t >= n * period - 1e-12) & (t <= (n + 1) * period + 1e-12)
+        _, _, a, b = _harmonic_fit(t[m], e[m], omega)
+        t_mid = (n + 0.5) * period
+        rows.append({"n": n + 1,
+                     "crest": float(e[m].max()), "trough": float(e[m].min()),
+                     "half_height": float(0.5 * (e[m].max() - e[m].min())),
+                     "harmonic": float(np.hypot(a, b)),
+                     "theory": float(AMPLITUDE * reference.viscous_decay(t_mid, NU, K))})
+    return rows
+
+
+def analyse(directory):
+    """Period and amplitudes of the gauge at x = 0, and of the odd-mode signal (eta(0) - eta(1)) / 2 (the gauges
+    at the wall and at the centre: the half difference cancels the mean level and the even modes cos(2 pi x), ...,
+    and keeps the first mode cos(pi x))."""
+    t, e = gauge_signal(directory)
+    T0 = linear_period()
+    window = t <= PERIODS * T0 + 1e-12
+    T_fit = fitted_period(t[window], e[window])
+    T_cross, crossings = crossing_period(t[window], e[window])
+    g = isph_io.read_csv(os.path.join(directory, "gauges.csv"))
+    odd = 0.5 * (g["x0"] - g["x1"])
+    T_odd = fitted_period(t[window], odd[window])
+    span = t <= PERIODS * T_odd + 1e-12
+    return {"T0": T0, "T_fit": T_fit, "T_cross": T_cross, "crossings": crossings.tolist(),
+            "period_error": T_fit / T0 - 1.0, "periods": _per_period(t, e, T_fit),
+            "gamma_viscous": 2.0 * NU * K ** 2,
+            "odd": {"T_fit": T_odd, "periods": _per_period(t, odd, T_odd),
+                    "gamma": decay_rate(t[span], odd[span], T_odd)}}
