@@ -204,6 +204,9 @@ void IsphScheme<Dim>::prepare_output(double t) {
   wall_motion(s_, t, motion_);
   isph::detect_free_surface(s_, surface_parameters_, surface_);
   extrapolate_wall_pressure(s_, motion_);
+  // A frame is a possible restart point: the next solve builds a fresh preconditioner, as a restart from this
+  // frame would (PressureSolver).
+  solver_.invalidate_preconditioner();
 }
 
 template class IsphScheme<2>;

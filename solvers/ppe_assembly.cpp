@@ -14,6 +14,7 @@ void number_ppe_rows(const ParticleSystem<Dim>& s, PpeSystem& sys) {
   sys.n_local = static_cast<PetscInt>(sys.particle.size());
   sys.row_start = static_cast<PetscInt>(s.comm.exclusive_scan(sys.n_local));
   sys.n_global = static_cast<PetscInt>(s.comm.sum(static_cast<std::int64_t>(sys.n_local)));
+  sys.ordering = s.reorder_count;
   sys.row_of.assign(n, -1);
   for (PetscInt r = 0; r < sys.n_local; ++r) sys.row_of[sys.particle[r]] = sys.row_start + r;
   // A ghost's unknown is its source's row.

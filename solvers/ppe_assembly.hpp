@@ -44,6 +44,7 @@ struct PpeSystem {
   std::vector<std::int32_t> particle;  ///< owned particle of each local row
   std::vector<PetscInt> row_of;        ///< global row of every particle (owned and ghost), -1 for walls
   bool has_dirichlet = true;           ///< some process has a surface row; otherwise p is defined up to a constant
+  std::int64_t ordering = 0;           ///< changes whenever the particle behind a row may have changed (reorder)
 };
 
 /// Number the fluid particles (rows) and fill `sys.row_of` for owned and ghost particles.

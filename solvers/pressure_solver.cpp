@@ -8,7 +8,8 @@ namespace isph {
 
 std::string converged_reason_name(KSPConvergedReason reason) { return KSPConvergedReasons[reason]; }
 
-PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& options) : comm_(comm) {
+PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& options)
+    : comm_(comm), reuse_steps_(options.reuse_preconditioner) {
   ISPH_PETSC(KSPCreate(comm_, &ksp_));
   ISPH_PETSC(KSPSetOptionsPrefix(ksp_, "ppe_"));
   // The assembled matrix is symmetric positive definite: CG is the Krylov method that fits it.
@@ -37,6 +38,7 @@ void PressureSolver::resize_vectors(const PpeSystem& sys) {
   // The set of unknowns changed size (walls got wet or dry): the KSP and its preconditioner start afresh, keeping
   // their type and options.
   if (n_global_ >= 0) ISPH_PETSC(KSPReset(ksp_));
+  set_up_ = false;
   if (x_) ISPH_PETSC(VecDestroy(&x_));
   if (b_) ISPH_PETSC(VecDestroy(&b_));
   ISPH_PETSC(VecCreateMPI(comm_, sys.n_local, sys.n_global, &b_));
@@ -83,16 +85,27 @@ void PressureSolver::build_matrix(const PpeSystem& sys) {
   }
 }
 
+bool PressureSolver::needs_setup(const PpeSystem& sys) const {
+  if (!set_up_ || sys.ordering != ordering_at_setup_ || solves_since_setup_ >= reuse_steps_) return true;
+  // 1.5 x + 2: a margin above the step-to-step scatter of the count (one or two iterations) that still catches a
+  // hierarchy that has clearly gone stale.
+  return 2 * last_iterations_ > 3 * iterations_after_setup_ + 4;
+}
+
 PpeSolveResult PressureSolver::solve(const PpeSystem& sys, std::vector<PetscScalar>& p) {
   resize_vectors(sys);
+  bool setup = needs_setup(sys);
   build_matrix(sys);
   PetscScalar* data = nullptr;
   ISPH_PETSC(VecGetArray(b_, &data));
   std::copy(sys.rhs.begin(), sys.rhs.end(), data);
   ISPH_PETSC(VecRestoreArray(b_, &data));
-  ISPH_PETSC(VecGetArray(x_, &data));
-  std::copy(p.begin(), p.end(), data);
-  ISPH_PETSC(VecRestoreArray(x_, &data));
+  const auto load_guess = [&] {
+    ISPH_PETSC(VecGetArray(x_, &data));
+    std::copy(p.begin(), p.end(), data);
+    ISPH_PETSC(VecRestoreArray(x_, &data));
+  };
+  load_guess();
 
   if (!sys.has_dirichlet) {
     // The right-hand side of a pure-Neumann problem must be compatible: remove its mean (the discrete
@@ -102,12 +115,29 @@ PpeSolveResult PressureSolver::solve(const PpeSystem& sys, std::vector<PetscScal
     ISPH_PETSC(MatNullSpaceRemove(constants, b_));
   }
   ISPH_PETSC(KSPSetOperators(ksp_, a_, a_));
+  ISPH_PETSC(KSPSetReusePreconditioner(ksp_, setup ? PETSC_FALSE : PETSC_TRUE));
   ISPH_PETSC(KSPSolve(ksp_, b_, x_));
 
   PpeSolveResult result;
   ISPH_PETSC(KSPGetConvergedReason(ksp_, &result.reason));
+  if (result.reason < 0 && !setup) {
+    // A stale hierarchy must never be the reason a run stops: rebuild it and solve again from the same guess.
+    setup = true;
+    load_guess();
+    ISPH_PETSC(KSPSetReusePreconditioner(ksp_, PETSC_FALSE));
+    ISPH_PETSC(KSPSolve(ksp_, b_, x_));
+    ISPH_PETSC(KSPGetConvergedReason(ksp_, &result.reason));
+  }
   ISPH_PETSC(KSPGetIterationNumber(ksp_, &result.iterations));
   ISPH_PETSC(KSPGetResidualNorm(ksp_, &result.residual));
+  if (setup) {
+    set_up_ = true;
+    ordering_at_setup_ = sys.ordering;
+    solves_since_setup_ = 0;
+    iterations_after_setup_ = result.iterations;
+  }
+  ++solves_since_setup_;
+  last_iterations_ = result.iterations;
   const PetscScalar* x = nullptr;
   ISPH_PETSC(VecGetArrayRead(x_, &x));
   std::copy(x, x + sys.n_local, p.begin());

@@ -7,8 +7,23 @@
 // The matrix is rebuilt every step (particles move, so its pattern changes) as a PETSc AIJ matrix on
 // PETSC_COMM_WORLD with global row numbers, preallocated exactly from the row lengths of the assembled system.
 // The previous step's pressure is the initial guess. A solve that does not converge is an error.
+//
+// Reusing the preconditioner. Particles move a fraction of dx per step, so the PPE matrix changes slowly while
+// its row order stays fixed between reorders; a BoomerAMG hierarchy built for an earlier step's matrix is still a
+// good (symmetric positive definite) preconditioner for CG on the current one. With
+// `pressure_solver.reuse_preconditioner: k` the hierarchy is rebuilt (PCSetUp) only
+//   * at the first solve, when the number of unknowns changes, and when the particles were reordered by cell
+//     (the row order changed: the old hierarchy would precondition a permuted matrix);
+//   * after k solves with the same hierarchy;
+//   * when the last solve took more than 1.5 x + 2 the iterations of the solve right after the last rebuild
+//     (the matrix has drifted too far from the one the hierarchy was built for);
+//   * after every frame (invalidate_preconditioner()), so that a run restarted from a frame rebuilds at the same
+//     step as the uninterrupted run did and the two stay bitwise identical (docs/usage.md);
+//   * and once more, before the run gives up, when a solve with a reused hierarchy does not converge.
+// The Krylov iterations always use the current matrix, so the converged pressure meets the same tolerance.
 #include <petscksp.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -37,18 +52,28 @@ class PressureSolver {
   /// The result's reason is negative when the solve diverged; the caller decides what that means.
   PpeSolveResult solve(const PpeSystem& sys, std::vector<PetscScalar>& p);
 
+  /// Rebuild the preconditioner at the next solve.
+  void invalidate_preconditioner() { set_up_ = false; }
+
   /// "cg+hypre" etc., after options were applied.
   std::string description() const;
 
  private:
   void build_matrix(const PpeSystem& sys);
   void resize_vectors(const PpeSystem& sys);
+  /// Whether this solve must rebuild the preconditioner (see above).
+  bool needs_setup(const PpeSystem& sys) const;
 
   MPI_Comm comm_;
   KSP ksp_ = nullptr;
   ::Mat a_ = nullptr;  // PETSc types, not isph::Mat/Vec
   ::Vec b_ = nullptr, x_ = nullptr;
   PetscInt n_local_ = -1, n_global_ = -1;
+  int reuse_steps_;                     ///< pressure_solver.reuse_preconditioner
+  bool set_up_ = false;                 ///< a hierarchy exists for the current unknowns
+  std::int64_t ordering_at_setup_ = -1; ///< PpeSystem::ordering when the hierarchy was built
+  int solves_since_setup_ = 0;
+  PetscInt iterations_after_setup_ = 0, last_iterations_ = 0;
 };
 
 }  // namespace isph

@@ -28,6 +28,8 @@ class Scheme {
   /// Bring derived fields (wall pressure, free-surface flags) up to date for output at time t and the current
   /// positions.
   virtual void prepare_output(double t) = 0;
+  /// Prepare the initial state of a fresh run (never called on a restart, whose frame holds the state).
+  virtual void start() {}
   /// Human-readable description of the pressure solver, for the log.
   virtual std::string solver_description() const { return ""; }
 };

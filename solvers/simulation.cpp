@@ -135,6 +135,7 @@ class Simulation {
     } else {
       scheme_ = std::make_unique<IsphScheme<Dim>>(c, system_, log_);
     }
+    if (!restart) scheme_->start();
     const bool root = system_.comm.is_root();
     if (root) write_file_atomically(dir_ + "/config.yaml", case_to_yaml(c));
     xdmf_ = std::make_unique<XdmfWriter>(dir_ + "/particles.xmf", "frames", Dim);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <unordered_map>
 
 #include "operators/sph_operators.hpp"
 #include "solvers/time_step.hpp"
@@ -39,6 +40,38 @@ double WcsphScheme<Dim>::density_of(double p) const {
   if (!tait_) return rho0 + p / (c0_ * c0_);
   const double b = c0_ * c0_ * rho0 / tait_gamma;
   return rho0 * std::pow(std::max(1.0 + p / b, 1e-3), 1.0 / tait_gamma);
+}
+
+template <int Dim>
+void WcsphScheme<Dim>::start() {
+  // The equation of state (1-1) gives pressure from density, so fluid generated at rho0 starts at p = 0: still
+  // water would fall under gravity and ring acoustically for many periods 4 H / c0 before viscosity settles it.
+  // Starting from the hydrostatic density rho(p) with p = rho0 |g| (top - y) puts it at equilibrium instead.
+  // `top` is the highest fluid particle in the particle's column (width dx) plus dx/2, so several bodies of water
+  // (a dam-break column and a wet bed beside it) each get their own depth. O(N) with a hash map of columns.
+  auto& p = s_.particles;
+  const int up = Dim - 1;
+  const double g = -s_.gravity[up];
+  if (!(g > 0.0)) return;  // no downward gravity: no hydrostatic pressure
+  const auto column = [&](std::size_t i) {
+    std::int64_t key = 0;
+    for (int d = 0; d < Dim - 1; ++d)
+      key = key * 1000003 + static_cast<std::int64_t>(std::floor(p.position[i][d] / s_.dx));
+    return key;
+  };
+  std::unordered_map<std::int64_t, double> top;
+  for (std::size_t i = 0; i < s_.n_owned(); ++i) {
+    if (!is_fluid(p.kind[i])) continue;
+    auto [it, inserted] = top.emplace(column(i), p.position[i][up]);
+    if (!inserted) it->second = std::max(it->second, p.position[i][up]);
+  }
+  for (std::size_t i = 0; i < s_.n_owned(); ++i) {
+    if (!is_fluid(p.kind[i])) continue;
+    const double depth = top[column(i)] + 0.5 * s_.dx - p.position[i][up];
+    p.density[i] = density_of(s_.rho0 * g * depth);
+    p.pressure[i] = pressure_of(p.density[i]);
+  }
+  s_.halo.update(p.density, s_.n_owned());
 }
 
 template <int Dim>
@@ -97,8 +130,14 @@ void WcsphScheme<Dim>::rates(std::vector<double>& drho, std::vector<Vec<Dim>>& d
       const Vec<Dim> u_j = wall ? motion_.velocity[j] : p.velocity[j];
       const Vec<Dim> u_ij = p.velocity[i] - u_j;
       d_rho += m_j * u_ij.dot(pair.grad);
-      if (delta > 0.0 && !wall && pair.r > 0.0)
-        d_rho += delta * h * c0_ * (m_j / rho_j) * 2.0 * (rho_j - rho_i) * (-pair.r_ij).dot(pair.grad) / (pair.r * pair.r);
+      if (delta > 0.0 && !wall && pair.r > 0.0) {
+        // Diffuse only the dynamic part of the density difference: its hydrostatic part rho_H(p_j - p_i) with
+        // p_j - p_i = rho0 g . (r_j - r_i) is removed (Fourtakas et al. 2019), or still water would diffuse its
+        // hydrostatic stratification away and ring.
+        const double rho_h = density_of(p_i + s_.rho0 * s_.gravity.dot(-pair.r_ij)) - density_of(p_i);
+        d_rho += delta * h * c0_ * (m_j / rho_j) * 2.0 * (rho_j - rho_i - rho_h) * (-pair.r_ij).dot(pair.grad) /
+                 (pair.r * pair.r);
+      }
       // Momentum (1-15) with Monaghan's artificial viscosity (1-18).
       double coeff = p_i / (rho_i * rho_i) + p.pressure[j] / (rho_j * rho_j);
       const double ur = u_ij.dot(pair.r_ij);

@@ -6,7 +6,9 @@
 //   momentum (1-15):          D u_i/Dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + nu lap(u) + g + f
 //   artificial viscosity (1-18), Monaghan:  Pi_ij = -alpha h c0 mu_ij / rho_bar_ij,  mu_ij = u_ij . r_ij / (r_ij^2 + eta^2)
 //                                           for approaching pairs (u_ij . r_ij < 0), 0 otherwise
-//   delta-SPH (Molteni & Colagrossi 2009):  delta h c0 sum_j V_j psi_ij . grad_i W_ij,  psi_ij = 2 (rho_j - rho_i) r_ji / r^2
+//   delta-SPH (Molteni & Colagrossi 2009):  delta h c0 sum_j V_j psi_ij . grad_i W_ij,  psi_ij = 2 (rho_j - rho_i - rho_H) r_ji / r^2
+//     with rho_H the hydrostatic density difference between j and i (Fourtakas et al. 2019), so that still water
+//     is an equilibrium of the diffusion; the fluid starts from hydrostatic density (start()).
 //
 // Walls follow Adami, Hu & Adams (2012): wall pressure extrapolated from the fluid with the hydrostatic term, wall
 // density from the inverse equation of state, no-slip wall velocity for the viscous term. Time integration is the
@@ -34,6 +36,8 @@ class WcsphScheme : public Scheme<Dim> {
   StepReport step(double t, double dt, std::int64_t step_index) override;
   void prepare_output(double t) override;
   std::string solver_description() const override;
+  /// Start from hydrostatic density, so that still water is in equilibrium (see wcsph_scheme.cpp).
+  void start() override;
 
   double sound_speed() const { return c0_; }
   double pressure_of(double rho) const;

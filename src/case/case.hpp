@@ -83,6 +83,8 @@ struct Case {
     double rtol = 1.0e-8;
     double atol = 1.0e-50;
     int max_iterations = 1000;
+    /// Steps one BoomerAMG hierarchy serves before it is rebuilt (1: every step); see PressureSolver.
+    int reuse_preconditioner = 5;
   } pressure_solver;
 
   struct Collision {

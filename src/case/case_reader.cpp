@@ -280,6 +280,9 @@ Case read_root(YAML::Node root_node, std::shared_ptr<YamlSource> source) {
     if (c.pressure_solver.atol < 0.0) ps.fail("atol", "must not be negative");
     c.pressure_solver.max_iterations = static_cast<int>(ps.get_int("max_iterations", 1000));
     if (c.pressure_solver.max_iterations < 1) ps.fail("max_iterations", "must be at least 1");
+    c.pressure_solver.reuse_preconditioner = static_cast<int>(ps.get_int("reuse_preconditioner", 5));
+    if (c.pressure_solver.reuse_preconditioner < 1 || c.pressure_solver.reuse_preconditioner > 1000)
+      ps.fail("reuse_preconditioner", "must be between 1 (rebuild every step) and 1000");
     ps.finish();
   }
   {

@@ -66,6 +66,7 @@ std::string case_to_yaml(const Case& c) {
   e << YAML::Key << "rtol" << YAML::Value << c.pressure_solver.rtol;
   e << YAML::Key << "atol" << YAML::Value << c.pressure_solver.atol;
   e << YAML::Key << "max_iterations" << YAML::Value << c.pressure_solver.max_iterations;
+  e << YAML::Key << "reuse_preconditioner" << YAML::Value << c.pressure_solver.reuse_preconditioner;
   e << YAML::EndMap;
   e << YAML::Key << "wcsph" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "equation_of_state" << YAML::Value << c.wcsph.equation_of_state;

@@ -45,6 +45,7 @@ void ParticleSystem<Dim>::update_neighbours(std::int64_t step) {
     // narrow-banded; a counting sort is O(N).
     grid.build(grid_box(), radius, particles.position, particles.size());
     particles.permute(grid.sorted());
+    ++reorder_count;
   }
   halo.build(particles, domain, periodic, radius);
   grid.build(grid_box(), radius, particles.position, particles.size());

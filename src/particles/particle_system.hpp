@@ -61,6 +61,7 @@ class ParticleSystem {
   double fluid_height;    ///< initial vertical extent of the fluid
   double fluid_top;       ///< initial height of the fluid surface
   int reorder_interval;
+  std::int64_t reorder_count = 0;  ///< reorders so far: the PPE row order changes with each
 
  private:
   Box<Dim> grid_box() const;

@@ -41,6 +41,16 @@ isph_run_test(dam_break_wcsph_short dam_break cases/dam_break.yaml
               ARGS --set particle_spacing=0.02 --set time.end=0.6 --set time.output_interval=0.02 --set scheme=wcsph
               CHECK_ARGS "1.61 0.02" LABELS validation)
 
+# `isph compare` on the coarse dam break (dx = 20 mm) to 0.6 s (the surge reaches the probes at about 0.45 s): both runs, metrics.json with every metric finite,
+# the plots and the table (check_compare.py), and ISPH's pressure smoother than WCSPH's.
+add_test(NAME compare_dam_break_short
+         COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1
+                 ${CMAKE_CURRENT_SOURCE_DIR}/compare_and_check.sh $<TARGET_FILE:isph> ${ISPH_PYTHON}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.py ${CMAKE_CURRENT_BINARY_DIR}/compare_dam_break_short
+                 ${PROJECT_SOURCE_DIR}/cases/dam_break.yaml --set particle_spacing=0.02 --set time.end=0.6
+                 --set time.output_interval=0.02)
+set_tests_properties(compare_dam_break_short PROPERTIES LABELS compare TIMEOUT 600)
+
 # Nothing lost (docs/usage.md): restart equivalence, SIGTERM checkpoint, frames readable after SIGKILL.
 foreach(check restart sigterm sigkill)
   add_test(NAME robustness_${check}
@@ -99,3 +109,4 @@ isph_validation_test(hydrostatic_10s_narrow hydrostatic cases/hydrostatic.yaml
                           "--set" "geometry.0.max=[0.2, 0.7]" "--set" "geometry.1.max=[0.2, 0.5]"
                           "--set" "probes=[{name: bottom, position: [0.1, 0.0]}]"
                      CHECK_ARGS "0.5")
+
