@@ -23,6 +23,13 @@ PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& option
   ISPH_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
   // Last, so that -ppe_ksp_type, -ppe_pc_type, -ppe_pc_hypre_boomeramg_* and the rest override the defaults.
   ISPH_PETSC(KSPSetFromOptions(ksp_));
+  // -ppe_assembly rows|coo: how the matrix is handed to PETSc (docs/benchmarks.md measures both).
+  char assembly[16] = "rows";
+  PetscBool set = PETSC_FALSE;
+  ISPH_PETSC(PetscOptionsGetString(nullptr, "ppe_", "-assembly", assembly, sizeof assembly, &set));
+  const std::string a(assembly);
+  if (a != "rows" && a != "coo") throw InputError("-ppe_assembly: expected 'rows' or 'coo', got '" + a + "'");
+  use_coo_ = a == "coo";
 }
 
 PressureSolver::~PressureSolver() {
@@ -47,7 +54,28 @@ void PressureSolver::resize_vectors(const PpeSystem& sys) {
   n_global_ = sys.n_global;
 }
 
+void PressureSolver::build_matrix_coo(const PpeSystem& sys) {
+  // COO assembly (MatSetPreallocationCOO + MatSetValuesCOO): PETSc sorts the (row, column) pairs once per pattern
+  // and then scatters values without searching; duplicates (a particle and its periodic image) are summed. The
+  // pattern changes every step, so both calls are made every step.
+  if (a_) ISPH_PETSC(MatDestroy(&a_));
+  ISPH_PETSC(MatCreate(comm_, &a_));
+  ISPH_PETSC(MatSetSizes(a_, sys.n_local, sys.n_local, sys.n_global, sys.n_global));
+  ISPH_PETSC(MatSetType(a_, MATAIJ));
+  coo_rows_.resize(sys.col.size());
+  for (PetscInt r = 0; r < sys.n_local; ++r)
+    std::fill(coo_rows_.begin() + sys.row_ptr[r], coo_rows_.begin() + sys.row_ptr[r + 1], sys.row_start + r);
+  coo_cols_.assign(sys.col.begin(), sys.col.end());  // PETSc may modify the index arrays it is given
+  ISPH_PETSC(MatSetPreallocationCOO(a_, static_cast<PetscCount>(coo_rows_.size()), coo_rows_.data(), coo_cols_.data()));
+  ISPH_PETSC(MatSetValuesCOO(a_, sys.val.data(), INSERT_VALUES));
+}
+
 void PressureSolver::build_matrix(const PpeSystem& sys) {
+  if (use_coo_) {
+    build_matrix_coo(sys);
+    finish_matrix(sys);
+    return;
+  }
   if (a_) ISPH_PETSC(MatDestroy(&a_));
   // Exact preallocation: count each row's columns inside and outside this process's diagonal block.
   std::vector<PetscInt> d_nnz(sys.n_local), o_nnz(sys.n_local);
@@ -74,6 +102,10 @@ void PressureSolver::build_matrix(const PpeSystem& sys) {
   }
   ISPH_PETSC(MatAssemblyBegin(a_, MAT_FINAL_ASSEMBLY));
   ISPH_PETSC(MatAssemblyEnd(a_, MAT_FINAL_ASSEMBLY));
+  finish_matrix(sys);
+}
+
+void PressureSolver::finish_matrix(const PpeSystem& sys) {
   ISPH_PETSC(MatSetOption(a_, MAT_SYMMETRIC, PETSC_TRUE));
   // Fluid enclosed by walls (no free surface: a periodic channel, a closed box) has a pure-Neumann PPE whose
   // solution is defined up to a constant; telling PETSc keeps the Krylov iterates in the range of A.

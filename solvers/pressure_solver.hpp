@@ -60,6 +60,9 @@ class PressureSolver {
 
  private:
   void build_matrix(const PpeSystem& sys);
+  void build_matrix_coo(const PpeSystem& sys);
+  /// Symmetry flag and null space, after either assembly.
+  void finish_matrix(const PpeSystem& sys);
   void resize_vectors(const PpeSystem& sys);
   /// Whether this solve must rebuild the preconditioner (see above).
   bool needs_setup(const PpeSystem& sys) const;
@@ -70,6 +73,8 @@ class PressureSolver {
   ::Vec b_ = nullptr, x_ = nullptr;
   PetscInt n_local_ = -1, n_global_ = -1;
   int reuse_steps_;                     ///< pressure_solver.reuse_preconditioner
+  bool use_coo_ = false;                ///< -ppe_assembly coo
+  std::vector<PetscInt> coo_rows_, coo_cols_;
   bool set_up_ = false;                 ///< a hierarchy exists for the current unknowns
   std::int64_t ordering_at_setup_ = -1; ///< PpeSystem::ordering when the hierarchy was built
   int solves_since_setup_ = 0;

@@ -95,6 +95,34 @@ def verdict(ok):
     return "**met**" if ok else "**not met**"
 
 
+def render_levers(w, levers):
+    """The lever table of tools/bench_levers (levers.json): prediction first, then the measured outcome."""
+    recs = levers["records"]
+    base = next((r for r in recs if r["name"] == "default" and r["returncode"] == 0), None)
+    w(f"`tools/bench_levers` runs `{levers['case']}` (10 368 particles) to t = {levers['end_time']} s once per lever,")
+    w("one thread, frames off. Steps, PPE iterations and BoomerAMG setups do not depend on the machine's load; *CPU*")
+    w("is the process's user + system time, which depends on it much less than wall time (*other load*, in cores, is")
+    w("what other processes used meanwhile). *vs default* is the CPU time relative to the `default` run. Each")
+    w("prediction was written in `tools/bench_levers` before the lever was first measured.")
+    w("")
+    w("| lever | steps | PPE iterations (mean) | AMG setups | PCSetUp (s) | KSPSolve (s) | CPU (s) | vs default | other load |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for r in recs:
+        if r["returncode"] != 0:
+            w(f"| `{r['name']}` | failed (status {r['returncode']}) | | | | | | | |")
+            continue
+        rel = f"{r['cpu_seconds'] / base['cpu_seconds']:.2f} x" if base else "-"
+        w(f"| `{r['name']}` | {r['steps']} | {r['ppe_iterations_mean']:.2f} | {r['amg_setups']} | "
+          f"{r['pcsetup_seconds']:.1f} | {r['kspsolve_seconds']:.1f} | {r['cpu_seconds']:.1f} | {rel} | "
+          f"{r['other_load_cores']:.2f} |")
+    w("")
+    w("Predictions and arguments:")
+    w("")
+    for r in recs:
+        w(f"- `{r['name']}` ({' '.join(r['args']) or 'no extra arguments'}): *predicted:* {r['prediction']}")
+    w("")
+
+
 def render(work, root):
     records = load(os.path.join(work, "bench.json"))
     run = load(os.path.join(work, "bench_run.json"))
@@ -138,7 +166,7 @@ def render(work, root):
     w("- [One or two threads](#one-or-two-threads)")
     w("- [Time to solution: the classic dam break](#time-to-solution-the-classic-dam-break)")
     w("- [Method](#method)")
-    w("- [Suggestions for speeding isph up](#suggestions-for-speeding-isph-up)")
+    w("- [Levers](#levers)")
     w("")
     w("## How to run")
     w("")
@@ -315,8 +343,9 @@ def render(work, root):
             solve = large["stage_seconds_per_particle_step"]["solve"] * large["n_particles"]
             pcs = ev["PCSetUp"]["seconds_per_step"]
             ksp = ev["KSPSolve"]["seconds_per_step"]
-            w(f"At {fmt_n(large['n_particles'])} particles the BoomerAMG setup, redone at every step (the matrix "
-              f"changes every step and isph does not reuse the preconditioner), is {pcs / solve * 100:.0f} % of the solve stage and "
+            w(f"At {fmt_n(large['n_particles'])} particles the BoomerAMG setup (rebuilt at most every "
+              f"`pressure_solver.reuse_preconditioner` steps, and at reorders and frames) is "
+              f"{pcs / solve * 100:.0f} % of the solve stage and "
               f"{pcs / large['seconds_per_step'] * 100:.0f} % of the whole step; the CG iterations "
               f"({large['ppe_iterations_mean']:.1f} per step in this window, started from the previous pressure) "
               f"are {ksp / solve * 100:.0f} % of the stage and building the PETSc matrix "
@@ -450,31 +479,17 @@ def render(work, root):
     w("")
 
     # ---------------------------------------------------------------------------------------------------------
-    w("## Suggestions for speeding isph up")
+    w("## Levers")
     w("")
-    w("Not implemented (src/ and solvers/ are not changed by the benchmark work); each can be measured with")
-    w("`tools/bench --sizes 160000 --out out/bench-try --no-doc --petsc '...'` where PETSc options suffice.")
-    w("")
-    w("1. **Reuse the AMG hierarchy across steps.** The particles move by a fraction of dx per step, so the PPE")
-    w("   matrix changes slowly. Keeping the preconditioner for several steps (`KSPSetReusePreconditioner`, or")
-    w("   `PCSetReusePreconditioner`, with a rebuild every k steps or when the iteration count grows) removes most")
-    w("   of `PCSetUp` from the step; CG stays correct with a slightly stale preconditioner because it is still SPD.")
-    w("2. **Cheaper AMG for 20-nonzero rows.** HMIS/PMIS coarsening with ext+i interpolation, truncation")
-    w("   (`P_max` 4) and one level of aggressive coarsening lower the operator complexity and the setup time:")
-    w("   `-ppe_pc_hypre_boomeramg_coarsen_type HMIS -ppe_pc_hypre_boomeramg_interp_type ext+i")
-    w("   -ppe_pc_hypre_boomeramg_P_max 4 -ppe_pc_hypre_boomeramg_agg_nl 1`; a higher strong threshold (0.5) is")
-    w("   worth a try too.")
-    w("3. **Keep the matrix.** `PressureSolver::build_matrix` destroys and recreates the PETSc matrix with a fresh")
-    w("   preallocation every step and inserts it row by row; creating it once per reorder interval (or when the")
-    w("   pattern grows) and using `MatSetValues` on a reused structure, or `MatCreateSeqAIJWithArrays` on the CSR")
-    w("   arrays isph already has, avoids both the allocation and the copy.")
-    w("4. **Looser tolerance.** rtol 1e-8 relative to the right-hand side is tight for a projection method whose")
-    w("   splitting error is O(dt); rtol 1e-6 with the previous pressure as first guess typically saves a third of")
-    w("   the iterations (`-ppe_ksp_rtol 1e-6`), to be checked against the validation cases.")
-    w("5. **Threads in the solve.** With OpenMP in the particle loops but a serial hypre, the solve bounds the")
-    w("   two-thread speed-up; running 2 MPI processes for the PPE (once the particle data are distributed) or an")
-    w("   OpenMP build of hypre would use the second core there too.")
-    w("")
+    levers = load(os.path.join(work, "levers.json"))
+    for name in ("levers.json",):
+        if os.path.exists(os.path.join(work, name)):
+            shutil.copy2(os.path.join(work, name), os.path.join(image_dir, name))
+    if not levers:
+        w("Not measured yet: `tools/bench_levers`.")
+        w("")
+    else:
+        render_levers(w, levers)
 
     with open(os.path.join(root, "docs", "benchmarks.md"), "w") as f:
         f.write("\n".join(L))
