@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 #include "core/error.hpp"
 #include "kernels/kernel.hpp"
@@ -95,22 +96,44 @@ void for_each_block_point(const Case& c, const GeometryBlock& g, F&& f) {
     if (g.type == GeometryBlock::Type::wall_polyline) {
       // Layers of wall particles along the wall normal: on each segment, n = round(L/dx) particles evenly spaced
       // along it, repeated at depths (m + 1/2) dx into the solid. At a concave vertex the layers of two segments
-      // overlap; a point closer than dx/2 to one already placed on an earlier segment is skipped.
+      // overlap; a point closer than dx/2 to one already placed on an earlier segment is skipped. The earlier points
+      // are found through a hash grid of cells of size dx/2 (a clash, closer than one cell, lies in the 3 x 3 cells around the point), so
+      // placing a polyline costs O(n) in its particles, not O(n^2).
       const int layers = tank_layers(c, g);
-      std::vector<Vec<2>> placed;
+      const double cell = 0.5 * dx;
+      std::unordered_map<std::int64_t, std::vector<Vec<2>>> earlier;  // points of the finished segments, by cell
+      auto key = [](std::int64_t ix, std::int64_t iy) { return ix * 4000037LL + iy; };
+      std::vector<Vec<2>> segment_points;
       for (const auto& s : polyline_segments(g)) {
         const auto n = std::max(1LL, static_cast<long long>(std::llround(s.length / dx)));
-        const std::size_t first_of_segment = placed.size();
+        segment_points.clear();
         for (int m = 0; m < layers; ++m)
           for (long long k = 0; k < n; ++k) {
             const Vec<2> x = s.a + ((static_cast<double>(k) + 0.5) * s.length / n) * s.tangent +
                              ((m + 0.5) * dx) * s.solid_normal;
+            const auto ix = static_cast<std::int64_t>(std::floor(x[0] / cell));
+            const auto iy = static_cast<std::int64_t>(std::floor(x[1] / cell));
             bool clash = false;
-            for (std::size_t q = 0; q < first_of_segment && !clash; ++q) clash = (placed[q] - x).norm() < 0.5 * dx;
+            for (std::int64_t a = ix - 1; a <= ix + 1 && !clash; ++a)
+              for (std::int64_t b = iy - 1; b <= iy + 1 && !clash; ++b) {
+                const auto found = earlier.find(key(a, b));
+                if (found == earlier.end()) continue;
+                for (const auto& q : found->second)
+                  if ((q - x).norm() < 0.5 * dx) {
+                    clash = true;
+                    break;
+                  }
+              }
             if (clash) continue;
-            placed.push_back(x);
+            segment_points.push_back(x);
             f(x, true);
           }
+        // Points of one segment never clash with each other (spacing >= dx along and across it): register them
+        // only once the segment is done.
+        for (const auto& x : segment_points)
+          earlier[key(static_cast<std::int64_t>(std::floor(x[0] / cell)),
+                      static_cast<std::int64_t>(std::floor(x[1] / cell)))]
+              .push_back(x);
       }
       return;
     }
@@ -148,6 +171,12 @@ void for_each_block_point(const Case& c, const GeometryBlock& g, F&& f) {
 /// Points of a block that become particles, without generating them.
 double count_block(const Case& c, const GeometryBlock& g) {
   const double dx = c.particle_spacing;
+  if (g.type == GeometryBlock::Type::wall_polyline) {
+    // An upper bound: every segment's layers, before the overlaps at concave vertices are removed.
+    double n = 0.0;
+    for (const auto& s : polyline_segments(g)) n += std::max(1.0, std::round(s.length / dx)) * tank_layers(c, g);
+    return n;
+  }
   double total = 1.0, interior = 1.0;
   for (int d = 0; d < c.dimension; ++d) {
     const double extent = g.max[d] - g.min[d];

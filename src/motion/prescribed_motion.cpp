@@ -105,7 +105,7 @@ class ConstantMotion : public PrescribedMotion<Dim> {
   Vec<Dim> v_;
 };
 
-/// d = A e(t) sin(omega t + phase), theta = Theta e(t) sin(omega t + phase); also the piston wavemaker.
+/// d = A e(t) (sin(omega t + phase) - sin(phase)), theta likewise with Theta; also the piston wavemaker.
 template <int Dim>
 class SinusoidalMotion : public PrescribedMotion<Dim> {
  public:
@@ -117,10 +117,13 @@ class SinusoidalMotion : public PrescribedMotion<Dim> {
   RigidState<Dim> at(double t) const override {
     double e, de, dde;
     envelope_.at(t, e, de, dde);
+    // sin(phase) is subtracted so that the wall starts where it was generated (d(0) = 0) for any phase; without
+    // it a wall with a phase and no ramp would jump by A sin(phase) in the first step.
     const double s = std::sin(omega_ * t + phase_), c = std::cos(omega_ * t + phase_);
-    const double f = e * s;
-    const double df = de * s + e * omega_ * c;
-    const double ddf = dde * s + 2.0 * de * omega_ * c - e * omega_ * omega_ * s;
+    const double s0 = std::sin(phase_);
+    const double f = e * (s - s0);
+    const double df = de * (s - s0) + e * omega_ * c;
+    const double ddf = dde * (s - s0) + 2.0 * de * omega_ * c - e * omega_ * omega_ * s;
     RigidState<Dim> state;
     state.centre = centre_;
     state.displacement = f * a_;

@@ -8,7 +8,8 @@
 // q = r - c - d. Motions (case key `motion` of a wall block, docs/case-files.md):
 //
 //   constant     d = v t                                          (the block's `velocity`)
-//   sinusoidal   d = A sin(2 pi t / T + phase) - A sin(phase), theta = Theta sin(2 pi t / T + phase)   (with ramp)
+//   sinusoidal   d = A e(t) (sin(2 pi t / T + phase) - sin(phase)), theta = Theta e(t) (sin(2 pi t / T + phase)
+//                - sin(phase)), with the ramp/stop envelope e(t) below
 //   piston       regular waves of height H and period T on depth h from a piston wavemaker: stroke S from the
 //                linear transfer function H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh) (Biesel), omega^2 = g k tanh kh,
 //                d = (S/2) sin(omega t) along x, ramped up over `ramp` seconds

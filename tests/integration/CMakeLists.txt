@@ -110,3 +110,4 @@ isph_validation_test(hydrostatic_10s_narrow hydrostatic cases/hydrostatic.yaml
                           "--set" "probes=[{name: bottom, position: [0.1, 0.0]}]"
                      CHECK_ARGS "0.5")
 
+include(${CMAKE_CURRENT_SOURCE_DIR}/waves.cmake)

@@ -312,7 +312,34 @@ def hydrostatic_section(res, runs, out_rel, image_rel):
     return L
 
 
-def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs, version):
+WAVES_BEGIN = "<!-- waves: begin (written by tools/validate --only waves or a full run) -->"
+WAVES_END = "<!-- waves: end -->"
+
+
+def update_waves_block(path, waves_lines):
+    """Replace the water-wave part of an existing document (between WAVES_BEGIN and WAVES_END) or append it;
+    without a document, write one with the water-wave part only (a full `tools/validate` adds the rest)."""
+    block = "\n".join([WAVES_BEGIN, *waves_lines, WAVES_END])
+    if os.path.exists(path):
+        text = open(path).read()
+        if WAVES_BEGIN in text and WAVES_END in text:
+            head, rest = text.split(WAVES_BEGIN, 1)
+            text = head + block + rest.split(WAVES_END, 1)[1]
+        else:
+            text = text.rstrip("\n") + "\n\n" + block + "\n"
+    else:
+        text = "\n".join(["# Validation", "",
+                           "<!-- Written by tools/validate from its own runs; do not edit by hand. -->", "",
+                           "This page is written by `tools/validate`. Only its water-wave part has been generated "
+                           "so far (`tools/validate --only waves`); `tools/validate` without `--only` runs the "
+                           "channel flows, the standing wave and the hydrostatic tank too and rewrites the page.",
+                           "", block, ""])
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    with open(path, "w") as fh:
+        fh.write(text)
+
+
+def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs, version, waves_lines=None):
     p, c = results["poiseuille"], results["couette"]
     sw, hs = results["standing_wave"], results["hydrostatic"]
     L = ["# Validation", "",
@@ -350,6 +377,8 @@ def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs,
         L += channel_section(case, results[case], runs, out_rel, image_rel, results["lattice"])
     L += standing_wave_section(sw, runs, out_rel, image_rel)
     L += hydrostatic_section(hs, runs, out_rel, image_rel)
+    if waves_lines is not None:
+        L += [WAVES_BEGIN, *waves_lines, WAVES_END, ""]
     L += ["## Run times", "", "| run | settings | wall time (s) |", "|---|---|---|"]
     for r in runs:
         L.append(f"| {r.name} | {r.note} | {r.seconds:.1f} |")

@@ -35,7 +35,58 @@ class Run:
                                             *self.args])
 
 
-def all_runs():
+# The water-wave cases (tools/validation/waves.py), each run as its case file is.
+WAVE_RUNS = ("wavemaker", "solitary_slope", "sloshing", "sloshing_violent", "bore")
+GROUPS = ("channel", "standing_wave", "hydrostatic", "waves")
+
+
+# The shifting study (tools/validation/shifting.py): the same flow with shifting off and on, set explicitly so
+# that the comparison does not depend on the default.
+SHIFTING_STANDING = ["--set", "particle_spacing=0.02", "--set", "time.end=3.5"]   # the ctest standing_wave_coarse
+SHIFTING_HYDROSTATIC = ["--set", "time.end=10", "--set", "time.output_interval=1",   # the ctest hydrostatic_10s_narrow
+                        "--set", "geometry.0.max=[0.2, 0.7]", "--set", "geometry.1.max=[0.2, 0.5]",
+                        "--set", "probes=[{name: bottom, position: [0.1, 0.0]}]"]
+# The bore and the violent sloshing with shifting off are the case runs themselves (shifting is off by default;
+# tools/validation/waves_report.py checks their config.yaml says so).
+SHIFTING_RUNS = [(f"shifting_{flow}_{state}", case, args + ["--set", f"shifting.enabled={str(state == 'on').lower()}"])
+                 for flow, case, args, states in (("bore", "cases/bore.yaml", [], ("on",)),
+                                                  ("violent", "cases/sloshing_violent.yaml", [], ("on",)),
+                                                  ("standing", "cases/standing_wave.yaml", SHIFTING_STANDING,
+                                                   ("off", "on")),
+                                                  ("hydrostatic", "cases/hydrostatic.yaml", SHIFTING_HYDROSTATIC,
+                                                   ("off", "on")))
+                 for state in states]
+# The wavemaker at a finer spacing, dx = 1/80 m (4 particles per wave height), to show how the wave height at the
+# gauges depends on resolution.
+WAVEMAKER_FINE = ["--set", "particle_spacing=0.0125", "--set", "geometry.0.min=[-0.0375, 0.0]"]
+
+
+def wave_runs():
+    runs = [Run(name, f"cases/{name}.yaml", note="the case file as it is") for name in WAVE_RUNS]
+    runs.append(Run("wavemaker_fine", "cases/wavemaker.yaml", WAVEMAKER_FINE, note="dx = 1/80 m"))
+    runs += [Run(name, case, args, note="shifting study: " + name.rsplit("_", 1)[1])
+             for name, case, args in SHIFTING_RUNS]
+    return runs
+
+
+def group_of(run):
+    """Which group of --only a run belongs to."""
+    if run.name in WAVE_RUNS or run.name.startswith("shifting_") or run.name == "wavemaker_fine":
+        return "waves"
+    if run.name in ("standing_wave", "hydrostatic"):
+        return run.name
+    return "channel"
+
+
+def all_runs(only=None):
+    """Every validation run, or those of the groups in `only` (a subset of GROUPS)."""
+    runs = _channel_and_still_runs() + wave_runs()
+    if only:
+        runs = [r for r in runs if group_of(r) in only]
+    return runs
+
+
+def _channel_and_still_runs():
     runs = []
     for case in channel.CASES:
         for n in sorted(CHANNEL_RESOLUTIONS, reverse=True):
@@ -55,7 +106,8 @@ def all_runs():
     runs.append(Run("standing_wave", "cases/standing_wave.yaml", note="the case file as it is"))
     runs.append(Run("hydrostatic", "cases/hydrostatic.yaml",
                     ["--set", "time.end=10", "--set", "time.output_interval=0.5"], note="run for 10 s"))
-    # Longest first (measured wall times on one core, roughly): L/80 channels, standing wave, hydrostatic.
+    # Longest first (measured wall times on one core, roughly): L/80 channels, standing wave, hydrostatic. The wave
+    # cases come after these (all_runs), the longest (wavemaker, 150 s) first.
     order = {"poiseuille_80": 0, "couette_80": 1, "standing_wave": 2, "hydrostatic": 3}
     runs.sort(key=lambda r: order.get(r.name, 10))
     return runs

@@ -1,0 +1,259 @@
+#!/usr/bin/python3
+"""Mechanism checks of the coarse, short water-wave runs used by ctest (tests/integration/waves.cmake). The
+argument order (check, output directory, ...) is the one run_and_check.sh uses.
+
+  check_waves.py piston DIR       wavemaker: the paddle is where the Biesel piston motion puts it, the flume
+                                  walls do not move, no fluid particle crosses the floor/beach or the paddle
+  check_waves.py solitary DIR     Goring paddle: the paddle follows dX/dt = c eta/(d + eta), integrated here
+                                  independently; walls, beach and particle count as above
+  check_waves.py sway DIR         sloshing tank: the tank follows A e(t) sin(omega t) and is back at rest after
+                                  `stop`; no fluid particle goes through a wall, in the tank's frame
+  check_waves.py bore DIR         wet-bed dam break: fluid stays in the tank, the front reaches the gauges in
+                                  order of distance
+  check_waves.py shifting DIR     any run with shifting on: shifting ran, particle count kept, wall particles
+                                  exactly where they started (fixed walls)
+
+Every run also checks that the number of fluid particles (each of constant mass rho dx^dim, so the fluid mass)
+is the same in every frame. Every tolerance is stated next to its check with where it comes from.
+"""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+
+from validation import isph_io, waves  # noqa: E402
+
+# Walls are placed exactly at r(t) (src/boundary/wall_boundary.cpp, wall_motion with move = true) from their
+# reference positions, in double precision: the only error is round-off in c + d + R (r0 - c), a few ulp of the
+# coordinates (order 1e-15 m for coordinates of order 10 m). 1e-9 m leaves room for that and for the frame time,
+# which is the output time up to the round-off of the summed time steps (docs/output.md), times a wall speed below
+# 1 m/s; a wrong motion (wrong stroke, phase or ramp) is off by millimetres.
+WALL_TOLERANCE = 1e-9
+
+
+def fail(message):
+    print("FAIL:", message)
+    sys.exit(1)
+
+
+def frames(directory):
+    return [isph_io.load_frame(p) for p in isph_io.frame_files(directory)]
+
+
+def check_fluid_count(fs):
+    n0 = int(np.sum(fs[0]["kind"] == 0))
+    for f in fs:
+        n = int(np.sum(f["kind"] == 0))
+        # Exact: no particle is created or deleted (domain.outside is `stop`), and each carries the same mass.
+        if n != n0:
+            fail(f"t = {f['time']:g} s: {n} fluid particles, {n0} at t = 0 (mass not conserved)")
+        if not np.all(np.isfinite(f["position"])) or not np.all(np.isfinite(f["pressure"])):
+            fail(f"t = {f['time']:g} s: non-finite positions or pressures")
+    print(f"fluid particles: {n0} in each of {len(fs)} frames")
+
+
+def check_fixed_walls(fs):
+    w = fs[0]["kind"] == 1
+    for f in fs:
+        if not np.array_equal(f["kind"] == 1, w):
+            fail(f"t = {f['time']:g} s: the set of fixed wall particles changed")
+        moved = np.abs(f["position"][w] - fs[0]["position"][w]).max()
+        # Exactly zero: fixed walls are never written to after generation (shifting and collisions act on fluid).
+        if moved != 0.0:
+            fail(f"t = {f['time']:g} s: a fixed wall particle moved by {moved:.3e} m")
+    print(f"fixed wall particles: {int(w.sum())}, none moved")
+
+
+def moving_displacement(fs):
+    """Per frame, the displacement of the moving wall group from its position at t = 0 (all moving particles
+    translate rigidly in these cases: the spread is checked too)."""
+    m = fs[0]["kind"] == 2
+    if not m.any():
+        fail("no moving wall particles")
+    out = []
+    for f in fs:
+        d = f["position"][m] - fs[0]["position"][m]
+        spread = np.abs(d - d.mean(axis=0)).max()
+        if spread > WALL_TOLERANCE:
+            fail(f"t = {f['time']:g} s: the moving group does not translate rigidly (spread {spread:.3e} m)")
+        out.append((f["time"], d.mean(axis=0)))
+    return out
+
+
+def check_motion(fs, expected, what):
+    worst = 0.0
+    for t, d in moving_displacement(fs):
+        err = np.abs(d - np.array([expected(t), 0.0])).max()
+        worst = max(worst, err)
+        if err > WALL_TOLERANCE:
+            fail(f"{what}: t = {t:g} s: displacement ({d[0]:.9f}, {d[1]:.3e}) m, prescribed {expected(t):.9f} m")
+    print(f"{what}: displacement matches the prescribed motion in every frame (worst {worst:.2e} m)")
+
+
+def check_no_penetration(fs, points, paddle_x, dx, layers=3):
+    """No fluid particle through the floor/beach polyline or the paddle face (x = paddle_x(t))."""
+    worst_bed, worst_paddle = np.inf, np.inf
+    for f in fs:
+        x = f["position"][f["kind"] == 0]
+        dist = waves.polyline_distance(points, x)
+        face = x[:, 0] - paddle_x(f["time"])
+        worst_bed, worst_paddle = min(worst_bed, dist.min()), min(worst_paddle, face.min())
+        # The beach: -(layers - 1/2) dx, the last of its wall layers. Through the wall means past all of them.
+        # Fluid particles do sink into the first layers of a sloping wall polyline near the shoreline, up to about
+        # 1 dx below the line in the full runs (docs/validation.md reports the depth): the collision model acts pair
+        # by pair and lets a particle slip between two wall particles whose lattice is not aligned with the
+        # fluid's. That is a known defect; this check is that none goes through the whole wall.
+        if dist.min() <= -(layers - 0.5) * dx:
+            fail(f"t = {f['time']:g} s: a fluid particle is {-dist.min():.4f} m below the floor/beach line, "
+                 f"through all {layers} wall layers")
+        # The paddle (a wall_box, aligned with the fluid lattice): -dx/2, the dam-break test's criterion
+        # (check_run.py): a centre beyond the first wall layer, dx/2 behind the face, has gone through it.
+        if face.min() <= -0.5 * dx:
+            fail(f"t = {f['time']:g} s: a fluid particle is {-face.min():.4f} m behind the paddle face")
+    print(f"no penetration: deepest fluid particle {-worst_bed / dx:+.3f} dx below the bed/beach line (its wall "
+          f"layers reach {layers - 0.5} dx), closest {worst_paddle / dx:.3f} dx in front of the paddle face")
+
+
+def check_piston(directory):
+    fs = frames(directory)
+    H = waves.motion_value(directory, "wave_height")
+    T = waves.motion_value(directory, "period")
+    h = waves.motion_value(directory, "depth")
+    ramp = waves.motion_value(directory, "ramp")
+    check_fluid_count(fs)
+    check_fixed_walls(fs)
+    expected = lambda t: float(waves.piston_displacement(t, H, T, h, ramp))  # noqa: E731
+    check_motion(fs, expected, f"piston (stroke {waves.piston_stroke(H, T, h):.5f} m)")
+    # The paddle must really have moved: at least 90% of the half-stroke once the ramp is over (the run must go
+    # past the ramp; the 10% allows for the frame times not landing on a crest).
+    d = np.array([abs(dd[0]) for t, dd in moving_displacement(fs) if t > ramp])
+    if len(d) == 0 or d.max() < 0.9 * 0.5 * waves.piston_stroke(H, T, h):
+        fail("the paddle did not reach its stroke after the ramp")
+    dx = isph_io.config_number(directory, "particle_spacing")
+    check_no_penetration(fs, waves.WAVEMAKER_BEACH, expected, dx)
+
+
+def goring_paddle(t_query, H, d, n=200000):
+    """Goring's paddle path X(t) by RK4 with n steps over [0, 2 t0 + 2/(K c)] (10x finer than the solver's table),
+    linearly interpolated."""
+    c, K = waves.solitary_speed(H, d), waves.solitary_k(H, d)
+    t0 = 4.0 / (K * c)
+    t_end = 2 * t0 + 2 / (K * c)
+
+    def rate(x, t):
+        e = H / np.cosh(K * (c * (t - t0) - x)) ** 2
+        return c * e / (d + e)
+    dt = t_end / n
+    xs = np.zeros(n + 1)
+    x = 0.0
+    for i in range(n):
+        t = i * dt
+        k1 = rate(x, t)
+        k2 = rate(x + 0.5 * dt * k1, t + 0.5 * dt)
+        k3 = rate(x + 0.5 * dt * k2, t + 0.5 * dt)
+        k4 = rate(x + dt * k3, t + dt)
+        x += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        xs[i + 1] = x
+    return np.interp(t_query, np.linspace(0, t_end, n + 1), xs)
+
+
+def check_solitary(directory):
+    fs = frames(directory)
+    H = waves.motion_value(directory, "wave_height")
+    d = waves.motion_value(directory, "depth")
+    check_fluid_count(fs)
+    check_fixed_walls(fs)
+    times = np.array([f["time"] for f in fs])
+    path = goring_paddle(times, H, d)
+    # The solver tabulates X(t) by RK4 at 2.5e-4 s steps and interpolates linearly: the interpolation error is
+    # below dt^2 max|X''| / 8, about 2e-8 m at H/d = 0.1; 1e-6 m is 1e-5 of the stroke sqrt(16 H d / 3) = 0.146 m.
+    worst = 0.0
+    for (t, dd), x in zip(moving_displacement(fs), path):
+        err = max(abs(dd[0] - x), abs(dd[1]))
+        worst = max(worst, err)
+        if err > 1e-6:
+            fail(f"Goring paddle: t = {t:g} s: at {dd[0]:.7f} m, the paddle ODE gives {x:.7f} m")
+    print(f"Goring paddle: matches the independently integrated path in every frame (worst {worst:.2e} m); "
+          f"stroke so far {path[-1]:.4f} m")
+    # The paddle must have moved most of its stroke by the end of the run (the test runs past 2 t0, where the
+    # crest leaves the paddle and more than half of the stroke is done).
+    if not path[-1] > 0.5 * np.sqrt(16 * H * d / 3):
+        fail("the run ends before the paddle has made half its stroke")
+    paddle = lambda t: float(np.interp(t, times, path))  # noqa: E731  (t is a frame time)
+    dx = isph_io.config_number(directory, "particle_spacing")
+    check_no_penetration(fs, waves.SOLITARY_BEACH, paddle, dx)
+
+
+def check_sway(directory, length=1.0, height=0.6):
+    fs = frames(directory)
+    dx = isph_io.config_number(directory, "particle_spacing")
+    check_fluid_count(fs)
+    with open(os.path.join(directory, "config.yaml")) as f:  # motion.amplitude is a vector: its x component
+        amp = float(f.read().split("amplitude: [", 1)[1].split(",", 1)[0])
+    T = waves.motion_value(directory, "period")
+    ramp = waves.motion_value(directory, "ramp")
+    stop = waves.motion_value(directory, "stop")
+
+    def expected(t):
+        return float(amp * waves.envelope(t, ramp, stop, T) * np.sin(2 * np.pi * t / T))
+    check_motion(fs, expected, f"sway (amplitude {amp:g} m, period {T:g} s)")
+    worst = np.inf
+    for f, (t, dd) in zip(fs, moving_displacement(fs)):
+        x = f["position"][f["kind"] == 0] - dd
+        margin = min(x[:, 0].min(), length - x[:, 0].max(), x[:, 1].min(), height - x[:, 1].max())
+        worst = min(worst, margin)
+        # -dx/2: the first wall layer, dx/2 outside the tank's faces in its own frame (the criterion of the
+        # dam-break test, check_run.py); a particle centre beyond it has gone through the wall.
+        if margin <= -0.5 * dx:
+            fail(f"t = {t:g} s: a fluid particle is outside the tank interior (by {-margin:.4f} m)")
+    print(f"tank: no fluid particle through a wall in the tank's frame (closest {worst:.4f} m inside a face)")
+    if stop > 0 and fs[-1]["time"] > stop + T:
+        if abs(moving_displacement(fs)[-1][1][0]) > WALL_TOLERANCE:
+            fail("the tank is not back at rest at its start position after stop + one period")
+        print("tank back at its start position after the stop")
+
+
+def check_bore(directory, length=2.52):
+    fs = frames(directory)
+    check_fluid_count(fs)
+    check_fixed_walls(fs)
+    dx = isph_io.config_number(directory, "particle_spacing")
+    for f in fs:
+        x = f["position"][f["kind"] == 0]
+        # -dx/2 beyond the faces x = 0, x = length, y = 0: the first wall layer (the dam-break test's criterion,
+        # check_run.py); centres past it went through a wall.
+        if x[:, 0].min() <= -0.5 * dx or x[:, 0].max() >= length + 0.5 * dx or x[:, 1].min() <= -0.5 * dx:
+            fail(f"t = {f['time']:g} s: a fluid particle went through a tank wall")
+    res = waves.analyse_bore(directory)
+    fr = res["fronts"]
+    if len(fr) < 3:
+        fail(f"the bore front reached only {len(fr)} gauges")
+    # The front passes the gauges in order of distance, except that the jet the plunging bore throws forward can
+    # land up to one gauge spacing (0.1 m) ahead of it (seen in the full run, docs/validation.md): so every gauge
+    # is reached after the gauge two places before it.
+    if not np.all(fr[2:, 1] > fr[:-2, 1]):
+        fail(f"bore front arrival times do not increase with distance: {fr.tolist()}")
+    print(f"bore: front passed {len(fr)} gauges in order, x = {fr[-1, 0]:.2f} m at t = {fr[-1, 1]:.3f} s")
+
+
+def check_shifting(directory):
+    fs = frames(directory)
+    s = isph_io.summary(directory)
+    # The shift stage must have run (its time is recorded per stage in summary.json).
+    if not s["stage_seconds"]["shift"] > 0.0:
+        fail("shifting did not run (stage_seconds.shift is 0): is shifting.enabled true?")
+    check_fluid_count(fs)
+    check_fixed_walls(fs)
+    print(f"shifting: {s['stage_seconds']['shift']:.3f} s in the shift stage")
+
+
+if __name__ == "__main__":
+    what, directory = sys.argv[1], sys.argv[2]
+    checks = {"piston": check_piston, "solitary": check_solitary, "sway": check_sway, "bore": check_bore,
+              "shifting": check_shifting}
+    if what not in checks:
+        sys.exit(f"check_waves.py: unknown check '{what}'")
+    checks[what](directory)
+    print("OK")

@@ -1,0 +1,415 @@
+"""The water-wave cases (cases/wavemaker.yaml, solitary_slope.yaml, sloshing.yaml, sloshing_violent.yaml,
+bore.yaml): their references, the measures taken from the run outputs, the plots and the sections of
+docs/validation.md. The fast ctest checks (tests/integration/check_waves.py) use the same measures."""
+import os
+
+import numpy as np
+
+from . import isph_io
+
+G = 9.81
+
+# ---------------------------------------------------------------------------------------------------------------
+# References
+
+
+def wave_number(period, depth, g=G):
+    """k of linear waves, omega^2 = g k tanh(k h), by Newton's method (as src/motion/prescribed_motion.cpp)."""
+    omega = 2.0 * np.pi / period
+    k = max(omega * omega / g, omega / np.sqrt(g * depth))
+    for _ in range(100):
+        t = np.tanh(k * depth)
+        step = (g * k * t - omega * omega) / (g * (t + k * depth * (1.0 - t * t)))
+        k -= step
+        if abs(step) < 1e-14 * k:
+            break
+    return k
+
+
+def piston_stroke(height, period, depth, g=G):
+    """Biesel's transfer function H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh)."""
+    k = wave_number(period, depth, g)
+    return height * (np.sinh(2 * k * depth) + 2 * k * depth) / (2.0 * (np.cosh(2 * k * depth) - 1.0))
+
+
+def envelope(t, ramp, stop=-1.0, fade=1.0):
+    """The ramp/stop envelope e(t) of sinusoidal and piston motions (src/motion/prescribed_motion.cpp)."""
+    t = np.asarray(t, dtype=float)
+    e = np.where((ramp > 0) & (t < ramp), 0.5 * (1.0 - np.cos(np.pi * t / max(ramp, 1e-300))), 1.0)
+    if stop >= 0.0:
+        f = np.where(t < stop, 1.0, np.where(t < stop + fade, 0.5 * (1.0 + np.cos(np.pi * (t - stop) / fade)), 0.0))
+        e = e * f
+    return e
+
+
+def piston_displacement(t, height, period, depth, ramp):
+    return 0.5 * piston_stroke(height, period, depth) * envelope(t, ramp) * np.sin(2 * np.pi * np.asarray(t) / period)
+
+
+def sloshing_omega(n, length, depth, g=G):
+    """omega_n^2 = g (n pi / L) tanh(n pi h / L)."""
+    k = n * np.pi / length
+    return np.sqrt(g * k * np.tanh(k * depth))
+
+
+def solitary_speed(height, depth, g=G):
+    return np.sqrt(g * (depth + height))
+
+
+def solitary_k(height, depth):
+    return np.sqrt(3.0 * height / (4.0 * depth ** 3))
+
+
+def stoker(h0, h1, g=G):
+    """Shallow-water dam break onto a wet bed (Stoker 1957): the depth h2 and speed u2 between the rarefaction and
+    the bore, and the bore speed S. Riemann invariant u2 + 2 sqrt(g h2) = 2 sqrt(g h0) across the rarefaction, and
+    the bore's mass and momentum jumps S (h2 - h1) = h2 u2, S h2 u2 = h2 u2^2 + g (h2^2 - h1^2) / 2; solved for h2
+    by bisection."""
+    def residual(h2):
+        u2 = 2.0 * (np.sqrt(g * h0) - np.sqrt(g * h2))
+        s = h2 * u2 / (h2 - h1)
+        return s * h2 * u2 - h2 * u2 ** 2 - 0.5 * g * (h2 ** 2 - h1 ** 2)
+    lo, hi = h1 * (1 + 1e-9), h0 * (1 - 1e-9)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if np.sign(residual(mid)) == np.sign(residual(lo)):
+            lo = mid
+        else:
+            hi = mid
+    h2 = 0.5 * (lo + hi)
+    u2 = 2.0 * (np.sqrt(g * h0) - np.sqrt(g * h2))
+    return {"h2": h2, "u2": u2, "S": h2 * u2 / (h2 - h1)}
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Reading
+
+
+def motion_value(directory, key, block=0):
+    """A number of the `motion` mapping of the block-th moving wall block in config.yaml (e.g. wave_height), so
+    that a --set override is what the analysis uses."""
+    seen = -1
+    inside = False
+    with open(os.path.join(directory, "config.yaml")) as f:
+        for line in f:
+            if line.strip() == "motion:":
+                seen += 1
+                inside = seen == block
+                continue
+            if inside and line.strip().startswith(key + ":"):
+                return float(line.split(":", 1)[1])
+    raise RuntimeError(f"{directory}/config.yaml: no motion key '{key}'")
+
+
+def gauges(directory):
+    return isph_io.read_csv(os.path.join(directory, "gauges.csv"))
+
+
+def zero_crossing_waves(t, e):
+    """Individual waves of e - mean(e) between consecutive zero up-crossings and between consecutive zero
+    down-crossings (so a window of three periods holds four to six waves): their heights (max - min) and periods
+    (crossing times interpolated linearly)."""
+    e = e - e.mean()
+    heights, periods = [], []
+    for sign in (1.0, -1.0):
+        s = sign * e
+        up = np.where((s[:-1] < 0) & (s[1:] >= 0))[0]
+        tc = t[up] - s[up] * (t[up + 1] - t[up]) / (s[up + 1] - s[up])
+        heights += [float(e[up[i]:up[i + 1] + 1].max() - e[up[i]:up[i + 1] + 1].min()) for i in range(len(up) - 1)]
+        periods += list(np.diff(tc))
+    return np.array(heights), np.array(periods)
+
+
+def first_harmonic_height(t, e, period):
+    """2 sqrt(a^2 + b^2) of the least-squares fit c0 + a cos(omega t) + b sin(omega t): the height of the wave's
+    component at the paddle frequency, without its bound harmonics."""
+    w = 2 * np.pi / period
+    basis = np.column_stack([np.ones_like(t), np.cos(w * t), np.sin(w * t)])
+    coef, *_ = np.linalg.lstsq(basis, e, rcond=None)
+    return float(2 * np.hypot(coef[1], coef[2])), coef
+
+
+def polyline_distance(points, x):
+    """Signed distance of points x to a polyline, positive above it: the fluid side of a floor/beach polyline drawn
+    from left to right with the solid on its right, as in the case files."""
+    best = np.full(len(x), np.inf)
+    sign = np.ones(len(x))
+    for a, b in zip(points[:-1], points[1:]):
+        a, b = np.array(a, dtype=float), np.array(b, dtype=float)
+        t = (b - a) / np.linalg.norm(b - a)
+        n_fluid = np.array([-t[1], t[0]])
+        along = np.clip((x - a) @ t, 0.0, np.linalg.norm(b - a))
+        foot = a + along[:, None] * t
+        dist = np.linalg.norm(x - foot, axis=1)
+        closer = dist < best
+        best[closer] = dist[closer]
+        sign[closer] = np.where((x[closer] - foot[closer]) @ n_fluid >= 0.0, 1.0, -1.0)
+    return sign * best
+
+
+WAVEMAKER_BEACH = [[-0.3, 0.0], [9.0, 0.0], [15.4, 0.8]]      # the wall_polyline of cases/wavemaker.yaml
+SOLITARY_BEACH = [[-0.1, 0.0], [5.0, 0.0], [11.9475, 0.35]]   # the wall_polyline of cases/solitary_slope.yaml
+
+
+def beach_penetration(directory, points):
+    """The deepest any fluid particle centre gets below the floor/beach line over the run, in units of dx (the
+    first wall layer lies 0.5 dx below the line), with its time and position."""
+    dx = isph_io.config_number(directory, "particle_spacing")
+    worst = {"depth": -np.inf, "time": 0.0, "x": None}
+    for path in isph_io.frame_files(directory):
+        f = isph_io.load_frame(path)
+        x = f["position"][f["kind"] == 0]
+        d = polyline_distance(points, x)
+        k = int(np.argmin(d))
+        if -d[k] / dx > worst["depth"]:
+            worst = {"depth": float(-d[k] / dx), "time": f["time"], "x": x[k].tolist()}
+    return worst
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Wavemaker
+
+
+WAVEMAKER = {"height": 0.05, "period": 1.2, "depth": 0.5, "gauges": {"g2": 4.097, "g3": 6.145, "g4": 8.193},
+             "near": {"g0": 0.5},
+             "windows": 3}
+WAVEMAKER_H_TARGET = 0.05   # the issue: measured wave height within 5% of the target H
+
+
+def wavemaker_window(x, w=WAVEMAKER):
+    """Analysis window at a gauge x: from the time the front of the steady wave train has passed (the end of the
+    two-period ramp, travelling at the group speed, plus one period) for `windows` periods."""
+    T, h = w["period"], w["depth"]
+    k = wave_number(T, h)
+    c = 2 * np.pi / T / k
+    cg = 0.5 * c * (1 + 2 * k * h / np.sinh(2 * k * h))
+    start = 2 * T + x / cg + T
+    return start, start + w["windows"] * T
+
+
+def analyse_wavemaker(directory, w=WAVEMAKER):
+    g = gauges(directory)
+    t = g["time"]
+    k = wave_number(w["period"], w["depth"])
+    res = {"k": k, "wavelength": 2 * np.pi / k, "stroke": piston_stroke(w["height"], w["period"], w["depth"]),
+           "gauges": {}}
+    for name, x in w["gauges"].items():
+        a, b = wavemaker_window(x, w)
+        m = (t >= a) & (t <= b)
+        if t[-1] < b:
+            raise RuntimeError(f"{directory}: the run ends at {t[-1]} s, before the window of {name} ends ({b} s)")
+        heights, periods = zero_crossing_waves(t[m], g[name][m])
+        H, T = float(np.mean(heights)), float(np.mean(periods))
+        H1, coef = first_harmonic_height(t[m], g[name][m], w["period"])
+        res["gauges"][name] = {"x": x, "window": (a, b), "H": H, "T": T, "H_error": H / w["height"] - 1,
+                               "H1": H1, "coef": coef.tolist(),
+                               "T_error": T / w["period"] - 1, "mean_level": float(np.mean(g[name][m]) - w["depth"]),
+                               "n_waves": len(heights), "x_over_L": x * k / (2 * np.pi)}
+    res["pass"] = all(abs(r["H_error"]) < WAVEMAKER_H_TARGET for r in res["gauges"].values())
+    res["penetration"] = beach_penetration(directory, WAVEMAKER_BEACH)
+    # The gauge 0.5 m from the paddle, in the same kind of window: what the paddle makes before the wave travels
+    # (it also carries the paddle's evanescent near field, which decays like exp(-pi x / h) = 4% here).
+    for name, x in w["near"].items():
+        a, b = wavemaker_window(x, w)
+        m = (t >= a) & (t <= b)
+        heights, periods = zero_crossing_waves(t[m], g[name][m])
+        res["near"] = {"name": name, "x": x, "H": float(np.mean(heights)), "T": float(np.mean(periods)),
+                       "window": (a, b)}
+    return res
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Solitary wave
+
+
+SOLITARY = {"depth": 0.2, "toe": 5.0, "slope": 1 / 19.85, "speed_gauges": {"s1": 2.0, "s2": 3.0, "s3": 4.0},
+            "shape_gauge": "s3"}
+
+
+def crest(t, e):
+    """Time and height of the highest sample, refined by a parabola through it and its neighbours."""
+    i = int(np.argmax(e))
+    if 0 < i < len(e) - 1:
+        y0, y1, y2 = e[i - 1], e[i], e[i + 1]
+        den = y0 - 2 * y1 + y2
+        if den < 0:
+            s = 0.5 * (y0 - y2) / den
+            return float(t[i] + s * (t[i + 1] - t[i])), float(y1 - 0.25 * (y0 - y2) * s)
+    return float(t[i]), float(e[i])
+
+
+def runup_series(directory, s=SOLITARY):
+    """R(t): the highest elevation above still water reached by fluid particles in contact with the beach (within
+    2 dx of the slope line, past the toe, with at least two fluid neighbours within 1.5 dx, so that a lone
+    splashed particle does not count), per frame."""
+    dx = isph_io.config_number(directory, "particle_spacing")
+    d, toe, slope = s["depth"], s["toe"], s["slope"]
+    normal = np.array([-slope, 1.0]) / np.hypot(slope, 1.0)
+    times, runup = [], []
+    for path in isph_io.frame_files(directory):
+        f = isph_io.load_frame(path)
+        x = f["position"][f["kind"] == 0]
+        dist = (x - np.array([toe, 0.0])) @ normal  # distance above the slope line
+        cand = np.where((x[:, 0] > toe) & (dist < 2 * dx) & (x[:, 1] > d - 0.5 * dx))[0]
+        best = -np.inf
+        for i in cand[np.argsort(-x[cand, 1])]:
+            near = np.sum(np.sum((x - x[i]) ** 2, axis=1) < (1.5 * dx) ** 2) - 1
+            if near >= 2:
+                best = x[i, 1]
+                break
+        times.append(f["time"])
+        runup.append(best - d if np.isfinite(best) else 0.0)
+    return np.array(times), np.array(runup)
+
+
+def analyse_solitary(directory, s=SOLITARY):
+    H = motion_value(directory, "wave_height")
+    d = s["depth"]
+    c = solitary_speed(H, d)
+    K = solitary_k(H, d)
+    g = gauges(directory)
+    t = g["time"]
+    arrivals = {}
+    for name, x in s["speed_gauges"].items():
+        tc, hc = crest(t, g[name] - d)
+        arrivals[name] = {"x": x, "t": tc, "crest": hc}
+    xs = np.array([a["x"] for a in arrivals.values()])
+    ts = np.array([a["t"] for a in arrivals.values()])
+    speed = float(np.polyfit(ts, xs, 1)[0])
+    sg = arrivals[s["shape_gauge"]]
+    # Shape: the measured elevation against H sech^2(K c (t - t_crest)) within |K c (t - t_crest)| < 2 (where the
+    # theory is above 7% of H).
+    tau = K * c * (t - sg["t"])
+    m = np.abs(tau) < 2.0
+    theory = H / np.cosh(tau[m]) ** 2
+    shape_rms = float(np.sqrt(np.mean((g[s["shape_gauge"]][m] - d - theory) ** 2)) / H)
+    # Width: the time between the half-height crossings of the measured wave against theory, 2 acosh(sqrt 2)/(K c).
+    e = g[s["shape_gauge"]] - d
+    above = np.where(e >= 0.5 * sg["crest"])[0]
+    width = float(t[above[-1]] - t[above[0]]) if len(above) else float("nan")
+    width_theory = 2 * np.arccosh(np.sqrt(2.0)) / (K * c)
+    rt, R = runup_series(directory, s)
+    penetration = beach_penetration(directory, SOLITARY_BEACH)
+    cot = 1.0 / s["slope"]
+    return {"H": H, "d": d, "c_theory": c, "K": K, "speed": speed, "speed_error": speed / c - 1,
+            "arrivals": arrivals, "shape_rms": shape_rms, "width": width, "width_theory": width_theory,
+            "crest_height": sg["crest"], "runup_t": rt, "runup": R, "R_max": float(R.max()),
+            "R_over_d": float(R.max() / d), "R_max_t": float(rt[int(np.argmax(R))]),
+            "synolakis_nonbreaking": 2.831 * np.sqrt(cot) * (H / d) ** 1.25,
+            "synolakis_breaking": 1.109 * (H / d) ** 0.582, "penetration": penetration}
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Sloshing
+
+
+SLOSHING = {"length": 1.0, "depth": 0.3, "stop": 6.9421, "forcing_period": 1.38842}
+SLOSHING_TARGET = 0.02   # the issue: natural frequency from the free decay within 2% of omega_1
+
+
+def _damped_fit(t, e, omega, gamma):
+    damp = np.exp(-gamma * (t - t[0]))
+    basis = np.column_stack([np.ones_like(t), damp * np.cos(omega * t), damp * np.sin(omega * t)])
+    coef, *_ = np.linalg.lstsq(basis, e, rcond=None)
+    return float(np.sum((basis @ coef - e) ** 2)), coef
+
+
+def damped_frequency(t, e, omega0):
+    """omega and gamma of the least-squares fit c0 + exp(-gamma t) (a cos omega t + b sin omega t): alternating
+    scans of omega over +-20% of omega0 (steps of 1e-4 omega0) and gamma over [-0.5, 2] 1/s (steps of 2.5e-4)."""
+    omegas = omega0 * np.linspace(0.8, 1.2, 4001)
+    gammas = np.linspace(-0.5, 2.0, 10001)
+    gamma = 0.0
+    for _ in range(3):
+        omega = omegas[int(np.argmin([_damped_fit(t, e, w, gamma)[0] for w in omegas]))]
+        gamma = gammas[int(np.argmin([_damped_fit(t, e, omega, g)[0] for g in gammas]))]
+    return float(omega), float(gamma)
+
+
+def analyse_sloshing(directory, s=SLOSHING):
+    g = gauges(directory)
+    t = g["time"]
+    omega1 = sloshing_omega(1, s["length"], s["depth"])
+    odd = 0.5 * (g["w0"] - g["w1"])
+    start = s["stop"] + s["forcing_period"] + 2 * np.pi / omega1  # the fade-out ends, then one free period
+    m = t >= start
+    omega, gamma = damped_frequency(t[m], odd[m], omega1)
+    # Second estimate: zero crossings of the free decay.
+    e = odd[m] - odd[m].mean()
+    tm = t[m]
+    idx = np.where(np.sign(e[:-1]) * np.sign(e[1:]) < 0)[0]
+    tc = tm[idx] - e[idx] * (tm[idx + 1] - tm[idx]) / (e[idx + 1] - e[idx])
+    T_cross = 2.0 * (tc[-1] - tc[0]) / (len(tc) - 1) if len(tc) > 2 else float("nan")
+    amp0 = float(np.abs(e[: int(len(e) / 4) + 1]).max())
+    return {"omega1": omega1, "omega3": sloshing_omega(3, s["length"], s["depth"]), "omega": omega,
+            "gamma": gamma, "error": omega / omega1 - 1, "omega_cross": 2 * np.pi / T_cross,
+            "error_cross": 2 * np.pi / T_cross / omega1 - 1, "window": (start, float(t[-1])),
+            "n_periods": (t[-1] - start) * omega1 / (2 * np.pi), "amplitude": amp0,
+            "pass": abs(omega / omega1 - 1) < SLOSHING_TARGET}
+
+
+def analyse_violent(directory):
+    p = isph_io.read_csv(os.path.join(directory, "probes.csv"))
+    g = gauges(directory)
+    peaks = {name: {"max": float(v.max()), "t_max": float(p["time"][int(np.argmax(v))])}
+             for name, v in p.items() if name != "time"}
+    return {"peaks": peaks, "runup_max": float(max(g["w0"].max(), g["w1"].max()) - SLOSHING["depth"]),
+            "omega1": sloshing_omega(1, SLOSHING["length"], SLOSHING["depth"])}
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Bore
+
+
+BORE_HOLD = 0.05  # s; the bore passes a gauge 0.1 m apart in 0.08 s
+BORE = {"h0": 0.1512, "h1": 0.018, "x_dam": 0.3816, "length": 2.52, "fit_from": 0.8, "fit_to": 2.4}
+
+
+def analyse_bore(directory, b=BORE):
+    ref = stoker(b["h0"], b["h1"])
+    g = gauges(directory)
+    t = g["time"]
+    level = 0.5 * (b["h1"] + ref["h2"])
+    fronts = []
+    for name, v in g.items():
+        if name == "time":
+            continue
+        x = float(name[1:]) / 100.0
+        # The first sample from which the elevation stays above the level for HOLD seconds: the bore behind the
+        # front stays at about h2, while spray thrown ahead of it crosses the level only for an instant.
+        above = v > level
+        i = None
+        for j in np.where(above)[0]:
+            window = (t >= t[j]) & (t <= t[j] + BORE_HOLD)
+            if t[j] + BORE_HOLD <= t[-1] and above[window].all():
+                i = j
+                break
+        if i is None:
+            continue
+        ta = t[i] if i == 0 else t[i - 1] + (level - v[i - 1]) * (t[i] - t[i - 1]) / (v[i] - v[i - 1])
+        fronts.append((x, float(ta)))
+    fronts = np.array(fronts)
+    m = (fronts[:, 0] >= b["fit_from"] - 1e-9) & (fronts[:, 0] <= b["fit_to"] + 1e-9)
+    speed, offset = np.polyfit(fronts[m, 1], fronts[m, 0], 1)
+    x_theory = b["x_dam"] + ref["S"] * fronts[:, 1]
+    return {"stoker": ref, "level": level, "fronts": fronts, "speed": float(speed),
+            "speed_error": float(speed / ref["S"] - 1), "offset": float(offset),
+            "lag": fronts[:, 0] - x_theory, "t_reflected_start": b["x_dam"] / np.sqrt(G * b["h0"])}
+
+
+CASES = ("wavemaker", "solitary_slope", "sloshing", "sloshing_violent", "bore")
+
+
+def analyse(out):
+    r = {"wavemaker": analyse_wavemaker(os.path.join(out, "wavemaker")),
+         "wavemaker_fine": analyse_wavemaker(os.path.join(out, "wavemaker_fine")),
+         "solitary_slope": analyse_solitary(os.path.join(out, "solitary_slope")),
+         "sloshing": analyse_sloshing(os.path.join(out, "sloshing")),
+         "sloshing_violent": analyse_violent(os.path.join(out, "sloshing_violent")),
+         "bore": analyse_bore(os.path.join(out, "bore"))}
+    return r
+
+
+def passed(results):
+    """The asserted targets: wavemaker H within 5% at g2..g4, sloshing frequency within 2%."""
+    return results["wavemaker"]["pass"] and results["sloshing"]["pass"]

@@ -1,0 +1,389 @@
+"""Plots and docs/validation.md sections of the water-wave cases (measures in tools/validation/waves.py). Every
+number in the text is computed from the run outputs or the case set-up."""
+import os
+
+import numpy as np
+
+from . import isph_io, waves
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3})
+    return plt
+
+
+def _save(fig, path):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.savefig(path, dpi=90, bbox_inches="tight")
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+
+
+def status(ok):
+    return "**met**" if ok else "**missed**"
+
+
+def plot_all(out, r, image_dir):
+    plt = _plt()
+    w = waves.WAVEMAKER
+    # Wavemaker: elevation at the gauges, with the target regular wave (H, T; phase from the fit) in the window.
+    d = os.path.join(out, "wavemaker")
+    g = waves.gauges(d)
+    names = ["g0", *w["gauges"]]
+    fig, axes = plt.subplots(len(names), 1, figsize=(9, 1.8 * len(names)), sharex=True)
+    for ax, name in zip(axes, names):
+        ax.plot(g["time"], g[name] - w["depth"], "b-", lw=0.8, label="isph")
+        if name in r["wavemaker"]["gauges"]:
+            q = r["wavemaker"]["gauges"][name]
+            a, b = q["window"]
+            tt = np.linspace(a, b, 400)
+            c0, ca, cb = q["coef"]
+            phase = np.arctan2(-cb, ca)
+            om = 2 * np.pi / w["period"]
+            ax.plot(tt, c0 + 0.5 * w["height"] * np.cos(om * tt + phase), "r--", lw=1,
+                    label=f"target H = {w['height']} m, T = {w['period']} s (phase fitted)")
+            ax.axvspan(a, b, color="0.9", zorder=0)
+            ax.set_title(f"{name}: x = {q['x']:.3f} m ({q['x_over_L']:.0f} wavelengths); measured H = "
+                         f"{q['H']:.4f} m, T = {q['T']:.3f} s", fontsize=8)
+        else:
+            ax.set_title(f"{name}: x = {w['near'][name]} m (near field)", fontsize=8)
+        ax.set_ylabel("eta (m)")
+    axes[0].legend(loc="lower right", fontsize=7)
+    axes[-1].set_xlabel("t (s)")
+    _save(fig, os.path.join(image_dir, "wavemaker.png"))
+
+    # Solitary wave: gauges, shape at s3, runup.
+    s = r["solitary_slope"]
+    d = os.path.join(out, "solitary_slope")
+    g = waves.gauges(d)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.3))
+    for name in ("s1", "s2", "s3", "s4", "s5"):
+        axes[0].plot(g["time"], g[name] - s["d"], lw=0.8, label=name)
+    axes[0].set_xlabel("t (s)"), axes[0].set_ylabel("eta (m)"), axes[0].legend(fontsize=7)
+    axes[0].set_title("surface elevation at the gauges")
+    sg = s["arrivals"][waves.SOLITARY["shape_gauge"]]
+    tau = s["K"] * s["c_theory"] * (g["time"] - sg["t"])
+    m = np.abs(tau) < 4
+    axes[1].plot(tau[m], (g["s3"][m] - s["d"]) / s["H"], "b-", label="isph, s3 (x = 4 m)")
+    axes[1].plot(tau[m], 1 / np.cosh(tau[m]) ** 2, "r--", label="H sech^2(K c (t - t_crest))")
+    axes[1].set_xlabel("K c (t - t_crest)"), axes[1].set_ylabel("eta / H"), axes[1].legend(fontsize=7)
+    axes[1].set_title("shape before the slope")
+    axes[2].plot(s["runup_t"], s["runup"] / s["d"], "b.-", ms=3, label="isph")
+    axes[2].axhline(s["synolakis_breaking"], color="r", ls="--", label="Synolakis, breaking law")
+    axes[2].axhline(s["synolakis_nonbreaking"], color="g", ls=":", label="Synolakis, non-breaking law")
+    axes[2].set_xlabel("t (s)"), axes[2].set_ylabel("R / d"), axes[2].legend(fontsize=7)
+    axes[2].set_title("runup on the 1:19.85 beach")
+    _save(fig, os.path.join(image_dir, "solitary_slope.png"))
+
+    # Sloshing: the odd-mode signal and the fitted free decay.
+    sl = r["sloshing"]
+    g = waves.gauges(os.path.join(out, "sloshing"))
+    odd = 0.5 * (g["w0"] - g["w1"])
+    t = g["time"]
+    fig, ax = plt.subplots(figsize=(9, 3))
+    ax.plot(t, odd, "b-", lw=0.8, label="isph: (eta(w0) - eta(w1)) / 2")
+    a, b = sl["window"]
+    ax.axvspan(a, b, color="0.92", zorder=0, label="free-decay window (fit)")
+    ax.axvline(waves.SLOSHING["stop"], color="k", ls=":", lw=0.8)
+    ax.set_xlabel("t (s)"), ax.set_ylabel("eta (m)"), ax.legend(fontsize=7, loc="lower left")
+    ax.set_title(f"sloshing: free decay at omega = {sl['omega']:.4f} rad/s; theory omega_1 = {sl['omega1']:.4f} "
+                 f"rad/s ({100 * sl['error']:+.2f}%)", fontsize=9)
+    _save(fig, os.path.join(image_dir, "sloshing.png"))
+
+    # Violent sloshing: pressures and wall elevations.
+    v = os.path.join(out, "sloshing_violent")
+    p = isph_io.read_csv(os.path.join(v, "probes.csv"))
+    g = waves.gauges(v)
+    fig, axes = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
+    for name in p:
+        if name != "time":
+            axes[0].plot(p["time"], p[name], lw=0.7, label=name)
+    axes[0].set_ylabel("p (Pa)"), axes[0].legend(fontsize=7, ncol=4)
+    axes[0].set_title("violent sloshing: wall pressure (tank frame)")
+    for name in ("w0", "w1"):
+        axes[1].plot(g["time"], g[name], lw=0.8, label=name)
+    axes[1].set_ylabel("surface height at the wall (m)"), axes[1].set_xlabel("t (s)"), axes[1].legend(fontsize=7)
+    _save(fig, os.path.join(image_dir, "sloshing_violent.png"))
+
+    # Bore: front position.
+    bo = r["bore"]
+    fr = bo["fronts"]
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(fr[:, 1], fr[:, 0], "bo", ms=4, label="isph (gauges)")
+    tt = np.linspace(0, fr[:, 1].max(), 50)
+    ax.plot(tt, waves.BORE["x_dam"] + bo["stoker"]["S"] * tt, "r--",
+            label=f"Stoker: x_dam + S t, S = {bo['stoker']['S']:.3f} m/s")
+    ax.set_xlabel("t (s)"), ax.set_ylabel("bore front x (m)"), ax.legend(fontsize=7)
+    _save(fig, os.path.join(image_dir, "bore.png"))
+
+
+def _command(runs, out, name):
+    return [r.shell_command(out) for r in runs if r.name == name]
+
+
+def section(r, runs, out, image_rel):
+    wm, so, sl, vi, bo = (r[k] for k in waves.CASES)
+    w = waves.WAVEMAKER
+    secs = {x.name: x.seconds for x in runs}
+    L = ["## Water waves: summary", "",
+         "| case | measured | target | result | |", "|---|---|---|---|---|"]
+    for name, q in wm["gauges"].items():
+        L.append(f"| Wavemaker | H at {name} ({q['x_over_L']:.0f} wavelengths), target {w['height']} m | within 5% | "
+                 f"{q['H']:.4f} m ({100 * q['H_error']:+.1f}%) | {status(abs(q['H_error']) < 0.05)} |")
+    L.append("| Wavemaker | period at g2..g4, target 1.2 s | reported | " +
+             ", ".join(f"{q['T']:.3f} s" for q in wm["gauges"].values()) + " | |")
+    L.append(f"| Solitary wave | speed s1..s3 vs sqrt(g (d + H)) = {so['c_theory']:.4f} m/s | reported | "
+             f"{so['speed']:.4f} m/s ({100 * so['speed_error']:+.1f}%) | |")
+    L.append(f"| Solitary wave | max runup R/d | reported | {so['R_over_d']:.3f} | |")
+    L.append(f"| Sloshing | free-decay frequency vs omega_1 = {sl['omega1']:.4f} rad/s | within 2% | "
+             f"{sl['omega']:.4f} rad/s ({100 * sl['error']:+.2f}%) | {status(sl['pass'])} |")
+    L.append(f"| Bore | front speed ({waves.BORE['fit_from']}-{waves.BORE['fit_to']} m) vs Stoker S = "
+             f"{bo['stoker']['S']:.3f} m/s | reported | {bo['speed']:.3f} m/s ({100 * bo['speed_error']:+.1f}%) | |")
+    L.append("")
+
+    # Wavemaker
+    L += ["## Piston wavemaker (`cases/wavemaker.yaml`)", "",
+          f"**Set-up**: a flume of still depth h = {w['depth']} m, a piston paddle (face at x = 0) driven by "
+          f"Biesel's transfer function for H = {w['height']} m, T = {w['period']} s: k = {wm['k']:.4f} 1/m "
+          f"(wavelength {wm['wavelength']:.3f} m, kh = {wm['k'] * w['depth']:.3f}), stroke S = {wm['stroke']:.4f} m, "
+          "ramped up over two periods. A 1:8 beach from x = 9 m (the same `wall_polyline` as the floor) absorbs "
+          "the waves. dx = 1/60 m (30 particles per depth, 3 per wave height).", "",
+          "**Reference**: the target height and period. The measured H is the mean crest-to-trough height of the "
+          "waves between successive zero up-crossings and between successive zero down-crossings in a window of "
+          "three periods that starts one period after the front of the full-height wave train (the end of the "
+          "ramp, travelling at the linear group speed) reached the gauge; T is their mean zero-crossing period.",
+          "", f"![wavemaker]({image_rel}/wavemaker.png)", "",
+          "*Surface elevation at the gauges; grey: the analysis window, with the target regular wave (H = 0.05 m, "
+          "T = 1.2 s, phase and mean level from a least-squares fit).*", "",
+          "| gauge | x (m) | wavelengths | H (m) | vs target | first-harmonic H (m) | T (s) | vs target | mean level (m) |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    nr = wm["near"]
+    L.append(f"| {nr['name']} (near field) | {nr['x']} | {nr['x'] / wm['wavelength']:.2f} | {nr['H']:.4f} | "
+             f"{100 * (nr['H'] / w['height'] - 1):+.1f}% | | {nr['T']:.3f} | {100 * (nr['T'] / w['period'] - 1):+.1f}% | |")
+    for name, q in wm["gauges"].items():
+        L.append(f"| {name} | {q['x']} | {q['x_over_L']:.2f} | {q['H']:.4f} | {100 * q['H_error']:+.1f}% | "
+                 f"{q['H1']:.4f} | {q['T']:.3f} | {100 * q['T_error']:+.1f}% | {q['mean_level']:+.4f} |")
+    fine = r["wavemaker_fine"]
+    L += ["", "Resolution check (the same case at dx = 1/80 m, 4 particles per wave height, run `wavemaker_fine`):",
+          "", "| dx (m) | " + " | ".join(f"H at {n}" for n in wm["gauges"]) + " |",
+          "|---|" + "---|" * len(wm["gauges"])]
+    for label, res in (("1/60 (the case)", wm), ("1/80", fine)):
+        L.append(f"| {label} | " + " | ".join(f"{q['H']:.4f} m ({100 * q['H_error']:+.1f}%)"
+                                              for q in res["gauges"].values()) + " |")
+    miss = [n for n, q in wm["gauges"].items() if abs(q["H_error"]) >= 0.05]
+    L += ["", f"Target: H within 5% at the gauges 2-4 wavelengths from the paddle: {status(wm['pass'])}"
+          + (f" (missed at {', '.join(miss)})." if miss else ".") +
+          f" The period is reproduced (within {100 * max(abs(q['T_error']) for q in wm['gauges'].values()):.1f}%). "
+          f"Next to the paddle (g0, 0.5 m) the height is {nr['H']:.4f} m "
+          f"({100 * (nr['H'] / w['height'] - 1):+.1f}%): the paddle makes the wave it should, and the wave then "
+          "loses height as it travels. This is the numerical damping of the scheme at "
+          "3 particles per wave height (cases/standing_wave.yaml records the same effect: about 8% of the "
+          "amplitude lost per period at 5 particles per amplitude, less than 1% over three periods at 10): the "
+          "target needs a finer resolution than the few-minute run this case is sized for (dx = 1/60 m, about "
+          "20,000 particles). The case was not tuned to meet it.", "",
+          ]
+    pe = wm["penetration"]
+    L += [f"**Particles in the beach wall**: the deepest any fluid particle centre gets below the floor/beach line "
+          f"is {pe['depth']:.2f} dx (at t = {pe['time']:.2f} s, x = {pe['x'][0]:.2f} m; the first wall layer lies "
+          "0.5 dx below the line, the third at 2.5 dx). Beyond 0.5 dx a particle has slipped between two particles "
+          "of the first wall layer: near the shoreline, where the thin film of surface particles (p = 0) is held "
+          "off the slope only by the collision model, which acts pair by pair and does not stop a particle that "
+          "falls into the gap between two wall particles not aligned with it. No particle goes through the whole "
+          "wall (the ctest checks that), but this is a defect of the wall treatment on sloping walls.", ""]
+    L += [f"Run time: {secs.get('wavemaker', float('nan')):.0f} s on one core. Command:", "", "```sh",
+          *_command(runs, out, "wavemaker"), *_command(runs, out, "wavemaker_fine"), "```", ""]
+
+    # Solitary
+    L += ["## Solitary wave on a 1:19.85 beach (`cases/solitary_slope.yaml`)", "",
+          f"**Set-up**: depth d = {so['d']} m, H = {so['H']} m (H/d = {so['H'] / so['d']:.2f}), Goring's paddle; "
+          "toe of the 1:19.85 beach at x = 5 m; gauges s1, s2, s3 at x = 2, 3, 4 m on the flat bed, s4 and s5 over "
+          "the slope (x = 6, 7.5 m). dx = 0.01 m (20 particles per depth, 2 per wave height). Another height: "
+          "`--set geometry.0.motion.wave_height=0.04` (H/d = 0.2); the analysis reads H from `config.yaml`.", "",
+          "**Reference**: the wave speed c = sqrt(g (d + H)) and the profile H sech^2(K (x - c t)), K = sqrt(3 H / "
+          "(4 d^3)), i.e. at a fixed gauge H sech^2(K c (t - t_crest)). Runup: Synolakis (1987, J. Fluid Mech. "
+          "185:523-545) gives R/d = 2.831 sqrt(cot beta) (H/d)^(5/4) for non-breaking waves and the empirical "
+          "R/d = 1.109 (H/d)^0.582 for waves that break on the slope; by his experiments, waves higher than about "
+          "H/d = 0.045 break on this slope, so the breaking law is the one that applies at H/d = 0.1.", "",
+          f"![solitary]({image_rel}/solitary_slope.png)", "",
+          "*Left: elevation at the gauges. Centre: the wave at s3 (x = 4 m) against sech^2. Right: runup R(t) (the "
+          "highest fluid particle in contact with the beach, isolated splash particles excluded) against the two "
+          "laws of Synolakis.*", "",
+          "| measure | isph | reference | difference |", "|---|---|---|---|",
+          f"| speed from the crest times at s1..s3 (m/s) | {so['speed']:.4f} | {so['c_theory']:.4f} | "
+          f"{100 * so['speed_error']:+.1f}% |",
+          f"| crest height at s3 (m) | {so['crest_height']:.4f} | {so['H']:.4f} | "
+          f"{100 * (so['crest_height'] / so['H'] - 1):+.1f}% |",
+          f"| width at half height at s3 (s) | {so['width']:.3f} | {so['width_theory']:.3f} | "
+          f"{100 * (so['width'] / so['width_theory'] - 1):+.1f}% |",
+          f"| rms deviation from H sech^2 for K c abs(t - t_crest) < 2, / H | {so['shape_rms']:.3f} | 0 | |",
+          f"| max runup R/d (at t = {so['R_max_t']:.2f} s) | {so['R_over_d']:.3f} | breaking law "
+          f"{so['synolakis_breaking']:.3f}, non-breaking law {so['synolakis_nonbreaking']:.3f} | |", "",
+          "No target is asserted for this case; the numbers above are what the run gives. The speed matches "
+          "sqrt(g (d + H)); the measured wave is a little lower and narrower than the sech^2 profile. The runup "
+          f"is {100 * (so['R_over_d'] / so['synolakis_breaking'] - 1):+.0f}% off the breaking-wave law. It is read "
+          "from particle centres (uncertain by about dx/2 = 0.025 d), and at 2 particles per wave height the "
+          "uprush on the slope is a film one or two particles thick, so the runup is the least resolved number of "
+          "this case; the time history R(t) shows it.", "",
+          ]
+    pe = so["penetration"]
+    L += [f"**Particles in the beach wall**: the deepest any fluid particle centre gets below the floor/beach line "
+          f"is {pe['depth']:.2f} dx (at t = {pe['time']:.2f} s, x = {pe['x'][0]:.2f} m; the first wall layer lies "
+          "0.5 dx below the line, the third at 2.5 dx). Beyond 0.5 dx a particle has slipped between two particles "
+          "of the first wall layer: near the shoreline, where the thin film of surface particles (p = 0) is held "
+          "off the slope only by the collision model, which acts pair by pair and does not stop a particle that "
+          "falls into the gap between two wall particles not aligned with it. No particle goes through the whole "
+          "wall (the ctest checks that), but this is a defect of the wall treatment on sloping walls.", ""]
+    L += [f"Run time: {secs.get('solitary_slope', float('nan')):.0f} s on one core. Command:", "", "```sh",
+          *_command(runs, out, "solitary_slope"), "```", ""]
+
+    # Sloshing
+    L += ["## Sloshing, free decay (`cases/sloshing.yaml`)", "",
+          f"**Set-up**: tank L = {waves.SLOSHING['length']} m, fill h = {waves.SLOSHING['depth']} m, swayed by "
+          f"x = 3 mm sin(omega t) at omega = 0.95 omega_1 for five periods (stopped at t = {waves.SLOSHING['stop']} s, "
+          "fading out over one period), then at rest. dx = "
+          f"{1000 * isph_io.config_number(os.path.join(out, 'sloshing'), 'particle_spacing'):.2f} mm. Gauges w0, w1 "
+          "in the tank's frame, 1 cm from the end walls.", "",
+          f"**Reference**: omega_1^2 = g (pi/L) tanh(pi h/L), omega_1 = {sl['omega1']:.4f} rad/s (T_1 = "
+          f"{2 * np.pi / sl['omega1']:.4f} s); the next anti-symmetric mode has omega_3 = {sl['omega3']:.3f} rad/s.",
+          "", f"![sloshing]({image_rel}/sloshing.png)", "",
+          f"Free decay from t = {sl['window'][0]:.2f} s to {sl['window'][1]:.1f} s ({sl['n_periods']:.1f} periods), "
+          "signal (eta(w0) - eta(w1))/2:", "",
+          "| measure | omega (rad/s) | vs omega_1 |", "|---|---|---|",
+          f"| least-squares fit c0 + exp(-gamma t)(a cos + b sin)(omega t) (asserted) | {sl['omega']:.4f} | "
+          f"{100 * sl['error']:+.2f}% |",
+          f"| zero crossings | {sl['omega_cross']:.4f} | {100 * sl['error_cross']:+.2f}% |", "",
+          f"Damping rate of the fit gamma = {sl['gamma']:.3f} 1/s; amplitude at the start of the decay "
+          f"{sl['amplitude']:.4f} m. Target: natural frequency within 2% of omega_1: "
+          f"{100 * sl['error']:+.2f}%, {status(sl['pass'])}.", "",
+          f"Run time: {secs.get('sloshing', float('nan')):.0f} s on one core. Command:", "", "```sh",
+          *_command(runs, out, "sloshing"), "```", ""]
+
+    # Violent
+    L += ["## Violent sloshing at resonance (`cases/sloshing_violent.yaml`)", "",
+          f"**Set-up**: the same tank closed by a lid at 0.6 m, swayed at omega_1 = {vi['omega1']:.4f} rad/s with "
+          "amplitude 30 mm (3% of L). dx = 10 mm. Pressure probes on the left wall at 0.05, 0.15 and 0.3 m and on "
+          "the lid 5 cm from the left wall, all in the tank's frame.", "",
+          "**Reference**: none analytic; the run shows the growth to breaking and the wall impacts.", "",
+          f"![violent sloshing]({image_rel}/sloshing_violent.png)", "",
+          "| probe | peak pressure (Pa) | at t (s) |", "|---|---|---|"]
+    for name, q in vi["peaks"].items():
+        L.append(f"| {name} | {q['max']:.0f} | {q['t_max']:.3f} |")
+    L += ["", f"Highest surface at a wall gauge: {vi['runup_max']:.3f} m above the still level.", "",
+          f"Run time: {secs.get('sloshing_violent', float('nan')):.0f} s on one core. Command:", "", "```sh",
+          *_command(runs, out, "sloshing_violent"), "```", ""]
+
+    # Bore
+    st = bo["stoker"]
+    L += ["## Dam break onto a wet bed: bore (`cases/bore.yaml`)", "",
+          f"**Set-up**: a column h0 = {waves.BORE['h0']} m high, {waves.BORE['x_dam']} m long, released onto a "
+          f"bed of h1 = {waves.BORE['h1']} m still water in a tank {waves.BORE['length']} m long (Janosi et al. "
+          "2004). dx = 3.6 mm (5 layers in the bed). Gauges every 0.1 m from x = 0.5 m; the front passes a gauge "
+          f"when its elevation first exceeds (h1 + h2)/2 = {bo['level']:.4f} m.", "",
+          f"**Reference**: Stoker's shallow-water solution: h2 = {st['h2']:.4f} m, u2 = {st['u2']:.3f} m/s, bore "
+          f"speed S = {st['S']:.3f} m/s. It holds once the vertical release has become a shallow flow and while "
+          "the rarefaction reflected from the back wall (which leaves it at t = "
+          f"{bo['t_reflected_start']:.2f} s) has not overtaken the bore.", "",
+          f"![bore]({image_rel}/bore.png)", "",
+          "| x (m) | front arrival t (s) | x - (x_dam + S t) (m) |", "|---|---|---|"]
+    for (x, t), lag in zip(bo["fronts"], bo["lag"]):
+        L.append(f"| {x:.2f} | {t:.3f} | {lag:+.3f} |")
+    L += ["", f"Front speed fitted between x = {waves.BORE['fit_from']} and {waves.BORE['fit_to']} m: "
+          f"{bo['speed']:.3f} m/s against S = {st['S']:.3f} m/s ({100 * bo['speed_error']:+.1f}%). No target is "
+          "asserted.", "",
+          f"Run time: {secs.get('bore', float('nan')):.0f} s on one core. Command:", "", "```sh",
+          *_command(runs, out, "bore"), "```", ""]
+    L += shifting_section(shifting_results(out), runs, out)
+    L += ["Commands of the shifting study:", "", "```sh"]
+    L += [x.shell_command(out) for x in runs if x.name.startswith("shifting_")]
+    L += ["```", ""]
+    L += ["Fast mechanism checks of these cases (paddle and tank motion, particle count, no particle through a "
+          "wall, shifting) are ctest tests with the labels `validation` and `waves` "
+          "(`tests/integration/waves.cmake`, `tests/integration/check_waves.py`).", ""]
+    return L
+
+
+def shifting_results(out):
+    """The shifting study: each flow with shifting off and on (runs.SHIFTING_RUNS)."""
+    from . import shifting
+    d = lambda name: os.path.join(out, name)  # noqa: E731
+    r = {}
+    for case in ("bore", "sloshing_violent"):
+        if shifting.enabled(d(case)):
+            raise RuntimeError(f"{out}/{case}: shifting is on in this run; the shifting study uses it as the run "
+                               "with shifting off (tools/validation/runs.py)")
+    for state in ("off", "on"):
+        bore = d("bore") if state == "off" else d("shifting_bore_on")
+        violent = d("sloshing_violent") if state == "off" else d("shifting_violent_on")
+        r[state] = {"bore_order": shifting.order_measures(bore),
+                    "bore_order_early": shifting.order_measures(bore, 10),
+                    "bore": waves.analyse_bore(bore),
+                    "violent_order": shifting.order_measures(violent),
+                    "violent": waves.analyse_violent(violent),
+                    "standing": shifting.standing_wave_measures(d(f"shifting_standing_{state}")),
+                    "standing_order": shifting.order_measures(d(f"shifting_standing_{state}")),
+                    "hydrostatic": shifting.hydrostatic_measures(d(f"shifting_hydrostatic_{state}"))}
+    return r
+
+
+def shifting_section(s, runs, out):
+    off, on = s["off"], s["on"]
+    L = ["## Particle shifting: measured effect (`shifting.*`)", "",
+         "Each flow is run twice, with shifting off and on (`shifting.enabled`; coefficient A = 2, cap 0.1 dx, "
+         "tensile term R = 0.2, the defaults), everything else as in the case; for the bore and the violent "
+         "sloshing the run with shifting off is the case run above. Particle order is measured in the "
+         "interior (fluid particles with no free-surface particle in their support) of a frame: the kernel sum "
+         "C_i = sum_j V_j W_ij (fluid and walls), which is 1 on a regular lattice, rises where particles cluster "
+         "and falls where they leave voids; and the distance to the nearest neighbour, in dx "
+         "(`tools/validation/shifting.py`).", "",
+         "| flow | frame | measure | shifting off | shifting on |", "|---|---|---|---|---|"]
+    for label, key in (("bore", "bore_order_early"), ("bore", "bore_order"), ("violent sloshing", "violent_order"),
+                       ("standing wave (dx = 0.02 m)", "standing_order")):
+        a, b = off[key], on[key]
+        for m, fmt in (("C_mean", "{:.3f}"), ("C_p01", "{:.3f}"), ("C_p99", "{:.3f}"), ("C_std", "{:.4f}"), ("nn_min", "{:.3f}"),
+                       ("nn_p01", "{:.3f}")):
+            name = {"C_mean": "C, mean", "C_p01": "C, 1st percentile", "C_p99": "C, 99th percentile", "C_std": "C, standard deviation",
+                    "nn_min": "nearest neighbour, smallest (dx)", "nn_p01": "nearest neighbour, 1st percentile (dx)"}[m]
+            L.append(f"| {label} | t = {a['time']:.2f} s | {name} | {fmt.format(a[m])} | {fmt.format(b[m])} |")
+    so, sn = off["standing"], on["standing"]
+    ho, hn = off["hydrostatic"], on["hydrostatic"]
+    bo, bn = off["bore"], on["bore"]
+    L += ["", "Effect on the validations and on the measured results:", "",
+          "| flow | measure | shifting off | shifting on | target |", "|---|---|---|---|---|",
+          f"| standing wave, dx = 0.02 m (the ctest `standing_wave_coarse`) | period vs linear theory | "
+          f"{100 * so['error']:+.2f}% | {100 * sn['error']:+.2f}% | within 2% |",
+          f"| standing wave, dx = 0.02 m | odd-mode amplitude, periods 1-3 (m) | "
+          + ", ".join(f"{x:.4f}" for x in so["odd_amplitudes"]) + " | "
+          + ", ".join(f"{x:.4f}" for x in sn["odd_amplitudes"]) + " | (0.1 m initially) |",
+          f"| standing wave, dx = 0.02 m | fitted amplitude decay rate gamma (1/s; < 0: growth) | "
+          f"{so['gamma']:+.4f} | {sn['gamma']:+.4f} | physical 2 nu k^2 = 2e-5 |",
+          f"| hydrostatic, 10 s (the ctest `hydrostatic_10s_narrow`) | pressure L2 error | {100 * ho['l2']:.3f}% | "
+          f"{100 * hn['l2']:.3f}% | < 1% |",
+          f"| hydrostatic, 10 s | max speed / sqrt(g H) | {ho['max_speed_ratio']:.2e} | {hn['max_speed_ratio']:.2e} | "
+          "< 1e-3 |",
+          f"| hydrostatic, 10 s | mean drift / dx | {ho['mean_drift']:.2e} | {hn['mean_drift']:.2e} | < 0.1 |",
+          f"| bore | front speed vs Stoker S = {bo['stoker']['S']:.3f} m/s | {100 * bo['speed_error']:+.1f}% | "
+          f"{100 * bn['speed_error']:+.1f}% | reported |"]
+    for name in off["violent"]["peaks"]:
+        L.append(f"| violent sloshing | peak pressure {name} (Pa) | {off['violent']['peaks'][name]['max']:.0f} | "
+                 f"{on['violent']['peaks'][name]['max']:.0f} | reported |")
+    a, b = off["bore_order_early"], on["bore_order_early"]
+    growth_on = sn["odd_amplitudes"][-1] / sn["odd_amplitudes"][0] - 1
+    growth_off = so["odd_amplitudes"][-1] / so["odd_amplitudes"][0] - 1
+    L += ["", "**Decision: shifting stays off by default.** What it is meant to do, it does: in the bore at "
+          f"t = {a['time']:.1f} s the closest pair moves from {a['nn_min']:.2f} dx to {b['nn_min']:.2f} dx apart and "
+          f"the 99th percentile of C falls from {a['C_p99']:.3f} to {b['C_p99']:.3f} (less clustering). But it does "
+          "not help everywhere: the low tail of C (sparse regions) is not improved "
+          f"({a['C_p01']:.3f} off, {b['C_p01']:.3f} on); at the end of the bore and of the violent sloshing the mean C of "
+          f"the interior falls from {off['bore_order']['C_mean']:.3f} and {off['violent_order']['C_mean']:.3f} to "
+          f"{on['bore_order']['C_mean']:.3f} and {on['violent_order']['C_mean']:.3f}, "
+          "i.e. the particles spread out and the fluid's volume grows (the projection keeps div u = 0 but does not "
+          "restore a volume that shifting has spread); and in the standing wave it changes the result: the period "
+          f"moves from {100 * so['error']:+.2f}% to {100 * sn['error']:+.2f}% of linear theory and the odd-mode "
+          f"amplitude grows by {100 * growth_on:+.1f}% over three periods against {100 * growth_off:+.1f}% without "
+          "it, i.e. shifting feeds energy into the wave. The hydrostatic tank is unaffected (shifting scales with "
+          "|u|, which is of order 1e-6 m/s there). Since the validated cases are better without it, the default is "
+          "off; it is available for violent flows (`--set shifting.enabled=true`).", ""]
+    return L
