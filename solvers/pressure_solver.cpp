@@ -21,8 +21,30 @@ PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& option
   ISPH_PETSC(KSPSetTolerances(ksp_, options.rtol, options.atol, PETSC_DEFAULT, options.max_iterations));
   // The previous step's pressure is a good first guess: it differs from the new one by O(dt).
   ISPH_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
+  // BoomerAMG defaults, chosen by measurement (docs/benchmarks.md, "Levers"): HMIS coarsening with ext+i
+  // interpolation truncated to 4 entries per row. On the PPE's ~20-nonzero rows this has a lower operator
+  // complexity than hypre's Falgout + classical default, so both the setup and every V-cycle are cheaper, with no
+  // more iterations. PCHYPRE takes these only from the options database; each is set only if the user did not
+  // give it, and withdrawn again below when the user chose another preconditioner.
+  const char* amg_defaults[][2] = {{"-ppe_pc_hypre_boomeramg_coarsen_type", "HMIS"},
+                                   {"-ppe_pc_hypre_boomeramg_interp_type", "ext+i"},
+                                   {"-ppe_pc_hypre_boomeramg_P_max", "4"}};
+  std::vector<std::string> injected;
+  for (const auto& [name, value] : amg_defaults) {
+    PetscBool given = PETSC_FALSE;
+    ISPH_PETSC(PetscOptionsHasName(nullptr, nullptr, name, &given));
+    if (given) continue;
+    ISPH_PETSC(PetscOptionsSetValue(nullptr, name, value));
+    injected.emplace_back(name);
+  }
   // Last, so that -ppe_ksp_type, -ppe_pc_type, -ppe_pc_hypre_boomeramg_* and the rest override the defaults.
   ISPH_PETSC(KSPSetFromOptions(ksp_));
+  PCType pc_type = nullptr;
+  ISPH_PETSC(PCGetType(pc, &pc_type));
+  const char* hypre_type = nullptr;
+  if (pc_type && std::string(pc_type) == PCHYPRE) ISPH_PETSC(PCHYPREGetType(pc, &hypre_type));
+  if (!hypre_type || std::string(hypre_type) != "boomeramg")
+    for (const auto& name : injected) ISPH_PETSC(PetscOptionsClearValue(nullptr, name.c_str()));
   // -ppe_assembly rows|coo: how the matrix is handed to PETSc (docs/benchmarks.md measures both).
   char assembly[16] = "rows";
   PetscBool set = PETSC_FALSE;

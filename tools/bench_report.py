@@ -95,27 +95,66 @@ def verdict(ok):
     return "**met**" if ok else "**not met**"
 
 
+def matmult_seconds(r):
+    return r["matmult_seconds"] / max(r["matmult_count"], 1)
+
+
+def setup_units(r):
+    return r["pcsetup_seconds"] / max(r["amg_setups"], 1) / matmult_seconds(r)
+
+
+def solve_units(r):
+    return (r["pcsetup_seconds"] + r["kspsolve_seconds"]) / matmult_seconds(r) / max(r["steps"], 1)
+
+
+def whole_run(r, base):
+    if not base:
+        return "-"
+    return f"{solve_units(r) * r['steps'] / (solve_units(base) * base['steps']):.2f} x"
+
+
 def render_levers(w, levers):
     """The lever table of tools/bench_levers (levers.json): prediction first, then the measured outcome."""
     recs = levers["records"]
     base = next((r for r in recs if r["name"] == "default" and r["returncode"] == 0), None)
     w(f"`tools/bench_levers` runs `{levers['case']}` (10 368 particles) to t = {levers['end_time']} s once per lever,")
     w("one thread, frames off. Steps, PPE iterations and BoomerAMG setups do not depend on the machine's load; *CPU*")
-    w("is the process's user + system time, which depends on it much less than wall time (*other load*, in cores, is")
-    w("what other processes used meanwhile). *vs default* is the CPU time relative to the `default` run. Each")
+    w("is the process's user + system time, which depends on it less than wall time does (*other load*, in cores, is")
+    w("what other processes used meanwhile). Each")
     w("prediction was written in `tools/bench_levers` before the lever was first measured.")
     w("")
-    w("| lever | steps | PPE iterations (mean) | AMG setups | PCSetUp (s) | KSPSolve (s) | CPU (s) | vs default | other load |")
-    w("|---|---|---|---|---|---|---|---|---|")
+    w("*Solve per step* is (PCSetUp + KSPSolve) / steps in units of the same run's cost of one product with the")
+    w("PPE matrix (the PETSc `MatMult` event: time / count). The unit is the same computation in every lever, and a")
+    w("ratio of two times from one run hardly depends on the load, so this column is what the levers are judged by;")
+    w("*one setup* is a BoomerAMG setup in the same unit. The `coo` lever does exactly the solver work of `default`,")
+    w("so the difference between those two rows is the measurement's noise.")
+    w("")
+    w("*Solve, whole run* multiplies by the steps, for levers that change the step count (the time step).")
+    w("")
+    w("| lever | steps | PPE iterations (mean) | AMG setups | one setup (MatMults) | solve per step (MatMults) | vs default | solve, whole run, vs default | PCSetUp (s) | KSPSolve (s) | CPU (s) | other load |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in recs:
         if r["returncode"] != 0:
             w(f"| `{r['name']}` | failed (status {r['returncode']}) | | | | | | | |")
             continue
-        rel = f"{r['cpu_seconds'] / base['cpu_seconds']:.2f} x" if base else "-"
         w(f"| `{r['name']}` | {r['steps']} | {r['ppe_iterations_mean']:.2f} | {r['amg_setups']} | "
-          f"{r['pcsetup_seconds']:.1f} | {r['kspsolve_seconds']:.1f} | {r['cpu_seconds']:.1f} | {rel} | "
+          f"{setup_units(r):.0f} | {solve_units(r):.0f} | "
+          f"{f'{solve_units(r) / solve_units(base):.2f} x' if base else '-'} | "
+          f"{whole_run(r, base)} | "
+          f"{r['pcsetup_seconds']:.1f} | {r['kspsolve_seconds']:.1f} | {r['cpu_seconds']:.1f} | "
           f"{r['other_load_cores']:.2f} |")
     w("")
+    checked = [r for r in recs if r.get("validation")]
+    if checked:
+        w("Levers that change accuracy, checked against the fast validation tests (`ctest -L validation` with the")
+        w("lever's options in `PETSC_OPTIONS`):")
+        w("")
+        for r in checked:
+            v = r["validation"]
+            verdict_text = ("every test passed: can be taken" if not v["failed"] else
+                            "failed " + ", ".join(f"`{t}`" for t in v["failed"]) + ": not taken")
+            w(f"- `{r['name']}`: {v['summary']}; {verdict_text}.")
+        w("")
     w("Predictions and arguments:")
     w("")
     for r in recs:
@@ -464,10 +503,10 @@ def render(work, root):
     w("")
     w("**The floor.** `build/tools/bench_floor -n N` (`tools/bench_floor.c`, built with the same PETSc) solves the")
     w("5-point Laplacian on a sqrt(N) x sqrt(N) grid (Dirichlet boundary) with N = the PPE's number of unknowns")
-    w("(the fluid particles), random right-hand side, zero initial guess, KSPCG + PCHYPRE BoomerAMG with the")
-    w("options isph uses by default (checked with `isph run ... -ppe_ksp_view`: CG, preconditioned norm, BoomerAMG")
-    w("with Falgout coarsening, classical interpolation, symmetric-SOR/Jacobi smoothing, strong threshold 0.25) and")
-    w("isph's `pressure_solver.rtol` = 1e-8. It times `KSPSetUp` (the AMG setup) and `KSPSolve` separately; the")
+    w("(the fluid particles), random right-hand side, zero initial guess, KSPCG + PCHYPRE BoomerAMG with hypre's")
+    w("own defaults (Falgout coarsening, classical interpolation, symmetric-SOR/Jacobi smoothing, strong threshold")
+    w("0.25: a good AMG for the 5-point stencil; isph's PPE uses HMIS, ext+i and P_max 4 instead, chosen in")
+    w("[Levers](#levers)) and isph's `pressure_solver.rtol` = 1e-8. It times `KSPSetUp` (the AMG setup) and `KSPSolve` separately; the")
     w("floor per unknown is the median of (setup + solve) / N over at least 3 repeats and at least 2 s of solves")
     w("(the split into setup and solve shows their separate medians). isph's solve stage additionally copies its")
     w("matrix into PETSc every step, and starts CG from the previous pressure instead of zero.")
