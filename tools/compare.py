@@ -114,6 +114,9 @@ def run_metrics(directory, depth, rho, h, window, rest):
     with open(os.path.join(directory, "probes.csv")) as f:
         rows = list(csv.reader(f))
     header, data = rows[0], np.array(rows[1:], dtype=float)
+    # The sample at the start time is taken before any pressure was computed (ISPH starts from p = 0, WCSPH from
+    # its initial density): it is not part of either scheme's signal.
+    data = data[data[:, 0] > data[0, 0]] if len(data) > 1 else data
     t = data[:, 0]
     metrics["temporal_noise"] = {}
     for k, name in enumerate(header[1:], start=1):
@@ -162,6 +165,9 @@ def plot(out, labels, series, runs, times):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "pressure_probes.png"), dpi=100)
     plt.close(fig)
+    # Field plots of an earlier comparison in the same directory would be mistaken for this one's.
+    for stale in glob.glob(os.path.join(out, "pressure_field_*.png")):
+        os.remove(stale)
     for time in times:
         fig, axes = plt.subplots(1, len(runs), figsize=(6.5 * len(runs), 3.2), squeeze=False)
         vmax = None
