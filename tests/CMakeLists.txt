@@ -76,6 +76,7 @@ isph_register_test(test_operators_convergence TARGET test_operators LABELS conve
 isph_add_test(test_ppe_matrix SOURCES test_ppe_matrix.cpp LABELS unit)
 isph_add_test(test_free_surface SOURCES test_free_surface.cpp LABELS unit)
 isph_add_test(test_case_reader SOURCES test_case_reader.cpp LABELS unit)
+isph_add_test(test_motion SOURCES test_motion.cpp LABELS unit)
 
 # Test directories with their own CMakeLists.txt (e.g. cli/, integration/) are added here with add_subdirectory();
 # they may define their own registration helpers and labels.

@@ -10,6 +10,8 @@ argument order (check, output directory, ...) is the one run_and_check.sh uses.
                                   `stop`; no fluid particle goes through a wall, in the tank's frame
   check_waves.py bore DIR         wet-bed dam break: fluid stays in the tank, the front reaches the gauges in
                                   order of distance
+  check_waves.py polyline DIR     the first frame of a case with a wall_polyline: no two wall particles closer
+                                  than dx/2, no hole in the layers, fluid at least dx/2 from the walls
   check_waves.py shifting DIR     any run with shifting on: shifting ran, particle count kept, wall particles
                                   exactly where they started (fixed walls)
 
@@ -238,6 +240,33 @@ def check_bore(directory, length=2.52):
     print(f"bore: front passed {len(fr)} gauges in order, x = {fr[-1, 0]:.2f} m at t = {fr[-1, 1]:.3f} s")
 
 
+def check_polyline(directory):
+    """The wall_polyline generation at t = 0 (src/geometry/scene.cpp): wall layers with no two particles closer
+    than dx/2 (the overlap at a vertex where the line turns towards the solid is removed), the fluid carved to at
+    least dx/2 from every wall particle, and no wall particle missing where the layers of two segments overlap."""
+    f = isph_io.load_frame(isph_io.frame_files(directory)[0])
+    dx = isph_io.config_number(directory, "particle_spacing")
+    wall = f["position"][f["kind"] == 1]
+    fluid = f["position"][f["kind"] == 0]
+    d = np.sqrt(((wall[:, None, :] - wall[None, :, :]) ** 2).sum(axis=2))
+    np.fill_diagonal(d, np.inf)
+    # dx/2: the clash distance of the generator; without the overlap removal two layers cross at a vertex that
+    # turns towards the solid and pairs come arbitrarily close.
+    if not d.min() >= 0.5 * dx * (1 - 1e-9):
+        fail(f"two wall particles are {d.min() / dx:.3f} dx apart (< dx/2)")
+    # Every wall particle keeps a neighbour within 1.2 dx: the layers are dx apart and the spacing along a segment
+    # is L/round(L/dx) <= 1.2 dx for segments longer than 2.5 dx; removal that left a hole would isolate particles.
+    if not d.min(axis=1).max() <= 1.2 * dx:
+        fail(f"a wall particle has no neighbour within 1.2 dx ({d.min(axis=1).max() / dx:.3f} dx)")
+    df = np.sqrt(((fluid[:, None, :] - wall[None, :, :]) ** 2).sum(axis=2)).min()
+    # dx/2 (1 - 1e-9): the carving removes fluid closer than dx/2 to the wall line, and the first layer lies dx/2
+    # beyond the line, so fluid and wall particles are at least dx/2 apart (the generator's overlap check too).
+    if not df >= 0.5 * dx * (1 - 1e-9):
+        fail(f"a fluid particle is {df / dx:.3f} dx from a wall particle (< dx/2)")
+    print(f"wall_polyline: {len(wall)} wall particles, closest pair {d.min() / dx:.3f} dx, closest fluid-wall "
+          f"{df / dx:.3f} dx")
+
+
 def check_shifting(directory):
     fs = frames(directory)
     s = isph_io.summary(directory)
@@ -252,7 +281,7 @@ def check_shifting(directory):
 if __name__ == "__main__":
     what, directory = sys.argv[1], sys.argv[2]
     checks = {"piston": check_piston, "solitary": check_solitary, "sway": check_sway, "bore": check_bore,
-              "shifting": check_shifting}
+              "shifting": check_shifting, "polyline": check_polyline}
     if what not in checks:
         sys.exit(f"check_waves.py: unknown check '{what}'")
     checks[what](directory)

@@ -72,6 +72,20 @@ def enabled(directory):
     raise RuntimeError(f"{directory}/config.yaml has no shifting.enabled")
 
 
+def occupied_area_growth(directory):
+    """Area of the cells 2 dx wide that hold at least one fluid particle, last frame over first: a direct view of
+    the fluid's volume (spray and voids inside the fluid count as occupied area too, so it is not exactly 1 for
+    a run that conserves volume)."""
+    files = isph_io.frame_files(directory)
+    dx = isph_io.config_number(directory, "particle_spacing")
+
+    def area(path):
+        f = isph_io.load_frame(path)
+        x = f["position"][f["kind"] == 0]
+        return len(np.unique(np.floor(x / (2 * dx)).astype(np.int64), axis=0))
+    return area(files[-1]) / area(files[0])
+
+
 def standing_wave_measures(directory):
     """Period at the wall gauge (the asserted measure of the standing-wave validation) and the odd-mode amplitude
     per period."""

@@ -166,6 +166,23 @@ def beach_penetration(directory, points):
     return worst
 
 
+def tank_penetration(directory, length):
+    """The deepest any fluid particle centre gets beyond the floor or the end walls (x = 0, x = length) of a tank,
+    in the tank's frame, in units of dx (negative: it stays inside)."""
+    dx = isph_io.config_number(directory, "particle_spacing")
+    files = isph_io.frame_files(directory)
+    first = isph_io.load_frame(files[0])
+    moving = first["kind"] == 2
+    worst = -np.inf
+    for path in files:
+        f = isph_io.load_frame(path)
+        x = f["position"][f["kind"] == 0]
+        if moving.any():
+            x = x - (f["position"][moving] - first["position"][moving]).mean(axis=0)
+        worst = max(worst, -x[:, 1].min() / dx, -x[:, 0].min() / dx, (x[:, 0].max() - length) / dx)
+    return float(worst)
+
+
 # ---------------------------------------------------------------------------------------------------------------
 # Wavemaker
 
@@ -407,6 +424,10 @@ def analyse(out):
          "sloshing": analyse_sloshing(os.path.join(out, "sloshing")),
          "sloshing_violent": analyse_violent(os.path.join(out, "sloshing_violent")),
          "bore": analyse_bore(os.path.join(out, "bore"))}
+    # For comparison with the beaches: how close fluid gets to the flat, lattice-aligned tank walls.
+    r["tank_penetration"] = {"bore": tank_penetration(os.path.join(out, "bore"), BORE["length"]),
+                             "sloshing_violent": tank_penetration(os.path.join(out, "sloshing_violent"),
+                                                                  SLOSHING["length"])}
     return r
 
 

@@ -43,7 +43,7 @@ def plot_all(out, r, image_dir):
             c0, ca, cb = q["coef"]
             phase = np.arctan2(-cb, ca)
             om = 2 * np.pi / w["period"]
-            ax.plot(tt, c0 + 0.5 * w["height"] * np.cos(om * tt + phase), "r--", lw=1,
+            ax.plot(tt, c0 - w["depth"] + 0.5 * w["height"] * np.cos(om * tt + phase), "r--", lw=1,
                     label=f"target H = {w['height']} m, T = {w['period']} s (phase fitted)")
             ax.axvspan(a, b, color="0.9", zorder=0)
             ax.set_title(f"{name}: x = {q['x']:.3f} m ({q['x_over_L']:.0f} wavelengths); measured H = "
@@ -51,7 +51,7 @@ def plot_all(out, r, image_dir):
         else:
             ax.set_title(f"{name}: x = {w['near'][name]} m (near field)", fontsize=8)
         ax.set_ylabel("eta (m)")
-    axes[0].legend(loc="lower right", fontsize=7)
+    axes[1].legend(loc="upper left", fontsize=7)
     axes[-1].set_xlabel("t (s)")
     _save(fig, os.path.join(image_dir, "wavemaker.png"))
 
@@ -126,6 +126,7 @@ def _command(runs, out, name):
 
 def section(r, runs, out, image_rel):
     wm, so, sl, vi, bo = (r[k] for k in waves.CASES)
+    tp = r["tank_penetration"]
     w = waves.WAVEMAKER
     secs = {x.name: x.seconds for x in runs}
     L = ["## Water waves: summary", "",
@@ -179,20 +180,24 @@ def section(r, runs, out, image_rel):
           f" The period is reproduced (within {100 * max(abs(q['T_error']) for q in wm['gauges'].values()):.1f}%). "
           f"Next to the paddle (g0, 0.5 m) the height is {nr['H']:.4f} m "
           f"({100 * (nr['H'] / w['height'] - 1):+.1f}%): the paddle makes the wave it should, and the wave then "
-          "loses height as it travels. This is the numerical damping of the scheme at "
-          "3 particles per wave height (cases/standing_wave.yaml records the same effect: about 8% of the "
-          "amplitude lost per period at 5 particles per amplitude, less than 1% over three periods at 10): the "
-          "target needs a finer resolution than the few-minute run this case is sized for (dx = 1/60 m, about "
-          "20,000 particles). The case was not tuned to meet it.", "",
+          "loses height as it travels: numerical damping of a wave only 3 particles high (cases/standing_wave.yaml "
+          "records the same effect: about 8% of the amplitude lost per period at 5 particles per amplitude, less "
+          "than 1% over three periods at 10). Refining to dx = 1/80 m (4 particles per wave height) recovers "
+          f"only {100 * (fine['gauges']['g2']['H'] - wm['gauges']['g2']['H']) / w['height']:.1f}% of H at g2, so "
+          "the target would need a much finer spacing (10 or more particles per wave height, some 10^5 particles "
+          "and more than an hour of computing), or a less dissipative treatment of the free surface; a few-minute "
+          "run cannot meet it. The case was not tuned to meet it.", "",
           ]
     pe = wm["penetration"]
     L += [f"**Particles in the beach wall**: the deepest any fluid particle centre gets below the floor/beach line "
           f"is {pe['depth']:.2f} dx (at t = {pe['time']:.2f} s, x = {pe['x'][0]:.2f} m; the first wall layer lies "
           "0.5 dx below the line, the third at 2.5 dx). Beyond 0.5 dx a particle has slipped between two particles "
-          "of the first wall layer: near the shoreline, where the thin film of surface particles (p = 0) is held "
-          "off the slope only by the collision model, which acts pair by pair and does not stop a particle that "
-          "falls into the gap between two wall particles not aligned with it. No particle goes through the whole "
-          "wall (the ctest checks that), but this is a defect of the wall treatment on sloping walls.", ""]
+          "of the first wall layer. It happens near the shoreline, where a film of surface particles (p = 0) lies "
+          "on the slope; the likely mechanism is that such a particle is held off the wall by the collision model "
+          "alone, which acts pair by pair and lets a particle through the gap between two wall particles whose "
+          "lattice is not aligned with the fluid's (on the flat tank walls of the bore and the violent sloshing "
+          f"the deepest centre is {-max(tp.values()):.2f} dx inside the face). No particle goes through the whole wall (the ctest checks that), but this "
+          "is a defect of the wall treatment on sloping walls, left for a fix in the wall/collision model.", ""]
     L += [f"Run time: {secs.get('wavemaker', float('nan')):.0f} s on one core. Command:", "", "```sh",
           *_command(runs, out, "wavemaker"), *_command(runs, out, "wavemaker_fine"), "```", ""]
 
@@ -232,10 +237,12 @@ def section(r, runs, out, image_rel):
     L += [f"**Particles in the beach wall**: the deepest any fluid particle centre gets below the floor/beach line "
           f"is {pe['depth']:.2f} dx (at t = {pe['time']:.2f} s, x = {pe['x'][0]:.2f} m; the first wall layer lies "
           "0.5 dx below the line, the third at 2.5 dx). Beyond 0.5 dx a particle has slipped between two particles "
-          "of the first wall layer: near the shoreline, where the thin film of surface particles (p = 0) is held "
-          "off the slope only by the collision model, which acts pair by pair and does not stop a particle that "
-          "falls into the gap between two wall particles not aligned with it. No particle goes through the whole "
-          "wall (the ctest checks that), but this is a defect of the wall treatment on sloping walls.", ""]
+          "of the first wall layer. It happens near the shoreline, where a film of surface particles (p = 0) lies "
+          "on the slope; the likely mechanism is that such a particle is held off the wall by the collision model "
+          "alone, which acts pair by pair and lets a particle through the gap between two wall particles whose "
+          "lattice is not aligned with the fluid's (on the flat tank walls of the bore and the violent sloshing "
+          f"the deepest centre is {-max(tp.values()):.2f} dx inside the face). No particle goes through the whole wall (the ctest checks that), but this "
+          "is a defect of the wall treatment on sloping walls, left for a fix in the wall/collision model.", ""]
     L += [f"Run time: {secs.get('solitary_slope', float('nan')):.0f} s on one core. Command:", "", "```sh",
           *_command(runs, out, "solitary_slope"), "```", ""]
 
@@ -317,7 +324,9 @@ def shifting_results(out):
     for state in ("off", "on"):
         bore = d("bore") if state == "off" else d("shifting_bore_on")
         violent = d("sloshing_violent") if state == "off" else d("shifting_violent_on")
-        r[state] = {"bore_order": shifting.order_measures(bore),
+        r[state] = {"bore_area": shifting.occupied_area_growth(bore),
+                    "violent_area": shifting.occupied_area_growth(violent),
+                    "bore_order": shifting.order_measures(bore),
                     "bore_order_early": shifting.order_measures(bore, 10),
                     "bore": waves.analyse_bore(bore),
                     "violent_order": shifting.order_measures(violent),
@@ -347,6 +356,8 @@ def shifting_section(s, runs, out):
             name = {"C_mean": "C, mean", "C_p01": "C, 1st percentile", "C_p99": "C, 99th percentile", "C_std": "C, standard deviation",
                     "nn_min": "nearest neighbour, smallest (dx)", "nn_p01": "nearest neighbour, 1st percentile (dx)"}[m]
             L.append(f"| {label} | t = {a['time']:.2f} s | {name} | {fmt.format(a[m])} | {fmt.format(b[m])} |")
+    for label, key in (("bore", "bore_area"), ("violent sloshing", "violent_area")):
+        L.append(f"| {label} | last / first | area of the 2 dx cells holding fluid | {off[key]:.3f} | {on[key]:.3f} |")
     so, sn = off["standing"], on["standing"]
     ho, hn = off["hydrostatic"], on["hydrostatic"]
     bo, bn = off["bore"], on["bore"]
@@ -372,18 +383,25 @@ def shifting_section(s, runs, out):
     a, b = off["bore_order_early"], on["bore_order_early"]
     growth_on = sn["odd_amplitudes"][-1] / sn["odd_amplitudes"][0] - 1
     growth_off = so["odd_amplitudes"][-1] / so["odd_amplitudes"][0] - 1
+    ratio = [on["violent"]["peaks"][n]["max"] / off["violent"]["peaks"][n]["max"] for n in off["violent"]["peaks"]]
     L += ["", "**Decision: shifting stays off by default.** What it is meant to do, it does: in the bore at "
           f"t = {a['time']:.1f} s the closest pair moves from {a['nn_min']:.2f} dx to {b['nn_min']:.2f} dx apart and "
           f"the 99th percentile of C falls from {a['C_p99']:.3f} to {b['C_p99']:.3f} (less clustering). But it does "
-          "not help everywhere: the low tail of C (sparse regions) is not improved "
-          f"({a['C_p01']:.3f} off, {b['C_p01']:.3f} on); at the end of the bore and of the violent sloshing the mean C of "
-          f"the interior falls from {off['bore_order']['C_mean']:.3f} and {off['violent_order']['C_mean']:.3f} to "
-          f"{on['bore_order']['C_mean']:.3f} and {on['violent_order']['C_mean']:.3f}, "
-          "i.e. the particles spread out and the fluid's volume grows (the projection keeps div u = 0 but does not "
-          "restore a volume that shifting has spread); and in the standing wave it changes the result: the period "
-          f"moves from {100 * so['error']:+.2f}% to {100 * sn['error']:+.2f}% of linear theory and the odd-mode "
-          f"amplitude grows by {100 * growth_on:+.1f}% over three periods against {100 * growth_off:+.1f}% without "
-          "it, i.e. shifting feeds energy into the wave. The hydrostatic tank is unaffected (shifting scales with "
-          "|u|, which is of order 1e-6 m/s there). Since the validated cases are better without it, the default is "
-          "off; it is available for violent flows (`--set shifting.enabled=true`).", ""]
+          "something it should not: at the end of the bore and of the violent sloshing the mean C of the interior "
+          f"falls from {off['bore_order']['C_mean']:.3f} and {off['violent_order']['C_mean']:.3f} to "
+          f"{on['bore_order']['C_mean']:.3f} and {on['violent_order']['C_mean']:.3f}, and the area the fluid "
+          f"occupies grows by factors {on['bore_area']:.2f} and {on['violent_area']:.2f} (against "
+          f"{off['bore_area']:.2f} and {off['violent_area']:.2f} without shifting): the particles spread apart and "
+          "the fluid's volume grows (the projection keeps div u = 0 but does not restore a volume that "
+          "shifting has spread, and nothing in the present scheme does). It also changes the measured results: "
+          f"the bore front speed moves from {100 * bo['speed_error']:+.1f}% to {100 * bn['speed_error']:+.1f}% of "
+          "Stoker's, and the peak wall pressures of the violent sloshing change by factors of "
+          f"{min(ratio):.1f} to {max(ratio):.1f}. The still-water and standing-wave validations pass either way: "
+          "the hydrostatic tank is unaffected (shifting scales with |u|, of order 1e-6 m/s there), and the standing "
+          f"wave's period is {100 * so['error']:+.2f}% (off) and {100 * sn['error']:+.2f}% (on) of linear theory, "
+          f"its odd-mode amplitude changing by {100 * growth_off:+.1f}% and {100 * growth_on:+.1f}% over three "
+          "periods (without shifting the amplitude is not steady from period to period at this coarse spacing, "
+          "see the row above, so this does not decide the question). Since the volume growth is a defect and the cases validated here do "
+          "not need shifting to pass, the default is off; it remains available (`--set shifting.enabled=true`) "
+          "for runs where particle clustering is the larger problem.", ""]
     return L
