@@ -47,9 +47,11 @@ isph_waves_test(waves_shifting_bore shifting cases/bore.yaml
                 ARGS --set particle_spacing=0.009 --set time.end=0.8 --set time.output_interval=0.05
                      --set shifting.enabled=true)
 
-# wall_polyline generation: the wavemaker flume at dx = 0.05 m with a berm, so that the beach line turns towards the
-# solid at (13.8, 0.6) and the layers of the slope and the berm overlap there (the generator must drop the clashing
-# points). Only the first frame is checked; the run is a few steps long.
+# wall_polyline generation: the wavemaker flume at dx = 0.05 m with a steep 0.6:1 beach ending in a berm, so that the
+# line turns 31 degrees towards the solid at (10, 0.6) and the layers of the slope and the berm overlap there: placed
+# without the generator's clash removal, two of their particles would be 0.17 dx apart (a 1:8 beach turns only 7
+# degrees and its layers never come closer than 0.69 dx, which is why the steep one is used). Only the first frame
+# is checked; the run is a few steps long.
 isph_waves_test(waves_polyline_berm polyline cases/wavemaker.yaml
                 ARGS --set particle_spacing=0.05 "--set" "geometry.0.min=[-0.15, 0.0]" --set time.end=0.05
-                     "--set" "geometry.1.points=[[-0.3, 0.0], [9.0, 0.0], [13.8, 0.6], [15.4, 0.6]]")
+                     "--set" "geometry.1.points=[[-0.3, 0.0], [9.0, 0.0], [10.0, 0.6], [15.4, 0.6]]")
