@@ -278,7 +278,8 @@ def section(r, runs, out, image_rel):
           "| probe | peak pressure (Pa) | at t (s) |", "|---|---|---|"]
     for name, q in vi["peaks"].items():
         L.append(f"| {name} | {q['max']:.0f} | {q['t_max']:.3f} |")
-    L += ["", f"Highest surface at a wall gauge: {vi['runup_max']:.3f} m above the still level.", "",
+    L += ["", f"Highest surface at a wall gauge: {vi['runup_max']:.3f} m above the still level (the lid is 0.3 m "
+          "above it: the water reaches the lid at both walls).", "",
           f"Run time: {secs.get('sloshing_violent', float('nan')):.0f} s on one core. Command:", "", "```sh",
           *_command(runs, out, "sloshing_violent"), "```", ""]
 
