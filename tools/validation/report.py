@@ -347,8 +347,9 @@ def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs,
          "This page is written by `tools/validate`, which runs every validation case at its documented "
          "resolution, compares it with its reference and writes this file and the plots in "
          f"`docs/images/validation/`. Regenerate it with `tools/validate` (after `tools/setup`). The last run: "
-         f"isph {version}, {len(runs)} runs, {jobs} at a time with one core each (OMP_NUM_THREADS=1), "
-         f"{total_seconds / 60:.1f} min wall time in all.", "",
+         f"isph {version}, {len(runs)} runs, {jobs} at a time with one core each (OMP_NUM_THREADS=1), " +
+         (f"{total_seconds / 60:.1f} min wall time in all." if np.isfinite(total_seconds) else
+          "its runs made by separate invocations (`--only`), their times in [Run times](#run-times)."), "",
          "Fast versions of each case (coarse or short) are ctest tests with the label `validation` "
          "(`tests/integration/CMakeLists.txt`, checked by `tests/integration/check_validation.py`).", "",
          "## Summary", "",
@@ -382,7 +383,11 @@ def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs,
     L += ["## Run times", "", "| run | settings | wall time (s) |", "|---|---|---|"]
     for r in runs:
         L.append(f"| {r.name} | {r.note} | {r.seconds:.1f} |")
-    L += ["", f"Total wall time of `tools/validate`, runs and analysis: {total_seconds:.0f} s.", ""]
+    if np.isfinite(total_seconds):
+        L += ["", f"Total wall time of `tools/validate`, runs and analysis: {total_seconds:.0f} s.", ""]
+    else:
+        L += ["", f"Sum of the run times above: {sum(r.seconds for r in runs if r.seconds is not None):.0f} s "
+              "(one core each, two at a time).", ""]
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as fh:
         fh.write("\n".join(L))
