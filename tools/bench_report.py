@@ -155,10 +155,11 @@ def render_levers(w, levers):
                             "failed " + ", ".join(f"`{t}`" for t in v["failed"]) + ": not taken")
             w(f"- `{r['name']}`: {v['summary']}; {verdict_text}.")
         w("")
-    w("Predictions and arguments:")
+    w("Predictions, arguments and decisions:")
     w("")
     for r in recs:
-        w(f"- `{r['name']}` ({' '.join(r['args']) or 'no extra arguments'}): *predicted:* {r['prediction']}")
+        w(f"- `{r['name']}` ({' '.join(r['args']) or 'no extra arguments'}): *predicted:* {r['prediction']}"
+          + (f" *Decision:* {r['decision']}" if r.get("decision") else ""))
     w("")
 
 
