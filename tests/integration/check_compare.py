@@ -54,7 +54,7 @@ def main():
     if "spatial noise" not in table or "temporal noise p1" not in table:
         fail("the metric table was not printed")
     # The claim: the projection gives a smoother pressure field than the weakly compressible scheme. Measured at
-    # this resolution (dx = 20 mm, to 0.6 s) the ISPH spatial noise is 0.41x WCSPH's (docs/compare.md); requiring
+    # this resolution (dx = 20 mm, to 0.6 s) the ISPH spatial noise is 0.40x WCSPH's (docs/compare.md); requiring
     # only "smaller" leaves a margin of 2.5x for changes in either scheme while still failing if ISPH loses its
     # advantage. ISPH must also take fewer, larger steps (its dt is not bound by a sound speed).
     if not metrics["isph"]["spatial_noise"] < metrics["wcsph"]["spatial_noise"]:
