@@ -66,7 +66,11 @@ void PressureSolver::resize_vectors(const PpeSystem& sys) {
   if (sys.n_local == n_local_ && sys.n_global == n_global_) return;
   // The set of unknowns changed size (walls got wet or dry): the KSP and its preconditioner start afresh, keeping
   // their type and options.
-  if (n_global_ >= 0) ISPH_PETSC(KSPReset(ksp_));
+  if (n_global_ >= 0) {
+    ISPH_PETSC(KSPReset(ksp_));
+    // KSPReset also drops what KSPSetFromOptions attached (viewers such as -ppe_ksp_view): apply it again.
+    ISPH_PETSC(KSPSetFromOptions(ksp_));
+  }
   set_up_ = false;
   if (x_) ISPH_PETSC(VecDestroy(&x_));
   if (b_) ISPH_PETSC(VecDestroy(&b_));
