@@ -36,6 +36,10 @@ isph_run_test(dam_break_isph_short dam_break cases/dam_break.yaml
               ARGS --set particle_spacing=0.02 --set time.end=0.6 --set time.output_interval=0.02
               CHECK_ARGS "1.61 0.02" LABELS validation)
 
+# Particles that leave the domain with domain.outside: delete (tests/integration/jet_delete.yaml): counted, never
+# renumbered, walls untouched, and the PPE solver's options kept when its number of unknowns changes.
+isph_run_test(deletion deletion tests/integration/jet_delete.yaml ARGS -ppe_ksp_view LABELS robustness)
+
 # The same with the weakly compressible scheme.
 isph_run_test(dam_break_wcsph_short dam_break cases/dam_break.yaml
               ARGS --set particle_spacing=0.02 --set time.end=0.6 --set time.output_interval=0.02 --set scheme=wcsph

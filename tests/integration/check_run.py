@@ -4,6 +4,7 @@
   check_run.py hydrostatic DIR H       pressure vs rho g (H - y) and particles at rest (last frame)
   check_run.py dam_break DIR X_WALL     particle count conserved, nothing leaves the tank, the front advances
   check_run.py schema DIR               every output file exists and frames have the documented datasets
+  check_run.py deletion DIR             particles leaving the domain are deleted and counted, nothing else is lost
 
 Tolerances are stated next to each check with where they come from.
 """
@@ -144,6 +145,39 @@ def check_dam_break(directory, x_wall):
           f"{len(log)} steps, max KSP iterations {max(int(r['ksp_iterations']) for r in log)}")
 
 
+def check_deletion(directory):
+    """domain.outside: delete. Every fluid particle is either still there or counted as deleted, in summary.json
+    and in log.csv alike; ids are never reused; the wall is untouched; and the PETSc options survive the change
+    in the number of PPE unknowns (the run log shows the -ppe_ksp_view output once per solve)."""
+    files = frames(directory)
+    first, last = load(files[0]), load(files[-1])
+    summary = json.load(open(os.path.join(directory, "summary.json")))
+    deleted = summary["deleted_particles"]
+    n0 = int(np.sum(first["kind"] == 0))
+    n1 = int(np.sum(last["kind"] == 0))
+    print(f"{n0} fluid particles at the start, {n1} at the end, {deleted} deleted")
+    # The jet must actually leave (else this test would not test deletion).
+    if not deleted > 0:
+        fail("no particle was deleted: the case does not exercise domain.outside: delete")
+    if n1 + deleted != n0:
+        fail(f"{n0} fluid particles at the start, {n1} at the end and {deleted} deleted do not add up")
+    with open(os.path.join(directory, "log.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if int(rows[-1]["n_fluid"]) != n1:
+        fail(f"log.csv n_fluid {rows[-1]['n_fluid']} at the end, the last frame has {n1}")
+    # Deleting never renumbers: the remaining ids are a subset of the initial ones.
+    if not set(last["id"]).issubset(set(first["id"])):
+        fail("the last frame has ids that the first frame did not have")
+    walls0, walls1 = first["kind"] != 0, last["kind"] != 0
+    if not np.array_equal(first["id"][walls0], last["id"][walls1]) or \
+            not np.array_equal(first["position"][walls0], last["position"][walls1]):
+        fail("wall particles changed")
+    with open(directory + ".log") as f:
+        views = f.read().count("KSP Object: (ppe_)")
+    if views != len(rows):
+        fail(f"-ppe_ksp_view printed {views} times for {len(rows)} solves: options lost after a change of size")
+
+
 if __name__ == "__main__":
     what, directory = sys.argv[1], sys.argv[2]
     if what == "schema":
@@ -157,5 +191,8 @@ if __name__ == "__main__":
     elif what == "dam_break":
         check_schema(directory)
         check_dam_break(directory, float(sys.argv[3]))
+    elif what == "deletion":
+        check_schema(directory)
+        check_deletion(directory)
     else:
         sys.exit(f"unknown check {what}")
