@@ -160,8 +160,7 @@ void IsphScheme<Dim>::correct(double dt) {
     for (auto k = s_.neighbours.begin(i); k < s_.neighbours.end(i); ++k) {
       const std::int32_t j = s_.neighbours.index[k];
       const PairGeometry<Dim> pair(s_.kernel, xi, p.position[j]);
-      const double dp =
-          is_wall(p.kind[j]) ? wall_gradient_[i].dot(p.position[j] - xi) : p.pressure[j] - p.pressure[i];
+      const double dp = is_wall(p.kind[j]) ? wall_gradient_[i].dot(p.position[j] - xi) : p.pressure[j] - p.pressure[i];
       sum += s_.volume(j) * dp * pair.grad;
     }
     p.velocity[i] = u_star_[i] - (dt / s_.rho0) * (surface_.correction[i] * sum);

@@ -93,9 +93,9 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_s
 
 template void number_ppe_rows<2>(const ParticleSystem<2>&, PpeSystem&);
 template void number_ppe_rows<3>(const ParticleSystem<3>&, PpeSystem&);
-template void assemble_ppe<2>(const ParticleSystem<2>&, const std::vector<Vec<2>>&, const std::vector<Vec<2>>&,
-                              double, PpeSystem&);
-template void assemble_ppe<3>(const ParticleSystem<3>&, const std::vector<Vec<3>>&, const std::vector<Vec<3>>&,
-                              double, PpeSystem&);
+template void assemble_ppe<2>(const ParticleSystem<2>&, const std::vector<Vec<2>>&, const std::vector<Vec<2>>&, double,
+                              PpeSystem&);
+template void assemble_ppe<3>(const ParticleSystem<3>&, const std::vector<Vec<3>>&, const std::vector<Vec<3>>&, double,
+                              PpeSystem&);
 
 }  // namespace isph

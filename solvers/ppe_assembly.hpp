@@ -34,7 +34,7 @@ namespace isph {
 
 /// The assembled local rows of the PPE in compressed-row form with global column numbers.
 struct PpeSystem {
-  PetscInt n_local = 0;    ///< rows owned by this process
+  PetscInt n_local = 0;  ///< rows owned by this process
   PetscInt n_global = 0;
   PetscInt row_start = 0;  ///< global number of the first local row
   std::vector<PetscInt> row_ptr{0};

@@ -123,8 +123,8 @@ void PressureSolver::build_matrix(const PpeSystem& sys) {
     const PetscInt row = sys.row_start + r;
     const PetscInt n = sys.row_ptr[r + 1] - sys.row_ptr[r];
     // ADD_VALUES: with a short periodic box a particle and its own periodic image can both be neighbours.
-    ISPH_PETSC(MatSetValues(a_, 1, &row, n, sys.col.data() + sys.row_ptr[r], sys.val.data() + sys.row_ptr[r],
-                            ADD_VALUES));
+    ISPH_PETSC(
+        MatSetValues(a_, 1, &row, n, sys.col.data() + sys.row_ptr[r], sys.val.data() + sys.row_ptr[r], ADD_VALUES));
   }
   ISPH_PETSC(MatAssemblyBegin(a_, MAT_FINAL_ASSEMBLY));
   ISPH_PETSC(MatAssemblyEnd(a_, MAT_FINAL_ASSEMBLY));

@@ -72,11 +72,11 @@ class PressureSolver {
   ::Mat a_ = nullptr;  // PETSc types, not isph::Mat/Vec
   ::Vec b_ = nullptr, x_ = nullptr;
   PetscInt n_local_ = -1, n_global_ = -1;
-  int reuse_steps_;                     ///< pressure_solver.reuse_preconditioner
-  bool use_coo_ = false;                ///< -ppe_assembly coo
+  int reuse_steps_;       ///< pressure_solver.reuse_preconditioner
+  bool use_coo_ = false;  ///< -ppe_assembly coo
   std::vector<PetscInt> coo_rows_, coo_cols_;
-  bool set_up_ = false;                 ///< a hierarchy exists for the current unknowns
-  std::int64_t ordering_at_setup_ = -1; ///< PpeSystem::ordering when the hierarchy was built
+  bool set_up_ = false;                  ///< a hierarchy exists for the current unknowns
+  std::int64_t ordering_at_setup_ = -1;  ///< PpeSystem::ordering when the hierarchy was built
   int solves_since_setup_ = 0;
   PetscInt iterations_after_setup_ = 0, last_iterations_ = 0;
 };

@@ -24,6 +24,7 @@
 #include "io/progress.hpp"
 #include "io/run_state.hpp"
 #include "io/xdmf_writer.hpp"
+#include "isph/version.hpp"
 #include "particles/particle_system.hpp"
 #include "probes/pressure_probes.hpp"
 #include "probes/wall_forces.hpp"
@@ -31,7 +32,6 @@
 #include "solvers/isph_scheme.hpp"
 #include "solvers/stage_log.hpp"
 #include "solvers/wcsph_scheme.hpp"
-#include "isph/version.hpp"
 
 namespace isph {
 
@@ -71,15 +71,16 @@ void prepare_output_directory(const std::string& dir, bool fresh, const Communic
           fs::remove(dir + "/" + name);
         for (const auto& entry : fs::directory_iterator(dir + "/frames")) {
           const std::string name = entry.path().filename().string();
-          const bool ours = (name.rfind("frame_", 0) == 0 || name.rfind("failed_", 0) == 0 ||
-                             name.rfind("checkpoint_", 0) == 0) &&
-                            (entry.path().extension() == ".h5" || entry.path().extension() == ".tmp");
+          const bool ours =
+              (name.rfind("frame_", 0) == 0 || name.rfind("failed_", 0) == 0 || name.rfind("checkpoint_", 0) == 0) &&
+              (entry.path().extension() == ".h5" || entry.path().extension() == ".tmp");
           if (ours) fs::remove(entry.path());
         }
       }
     } catch (const std::exception&) {
-      error = dir + ": the output directory cannot be created or written (check the path and permissions, or "
-                    "choose another with --out)";
+      error = dir +
+              ": the output directory cannot be created or written (check the path and permissions, or "
+              "choose another with --out)";
     }
   }
   if (comm.any(!error.empty())) throw IoError(error.empty() ? dir + ": output directory not writable" : error);
@@ -115,8 +116,9 @@ std::pair<std::string, FrameData<Dim>> find_restart_frame(const std::string& res
   const std::string path = by_step.back().second;
   FrameData<Dim> frame = read_frame<Dim>(path);
   if (!frame.restartable)
-    throw IoError(path + ": the frame lacks the restart data (datasets group, mass and reference_position, "
-                         "attributes next_frame, next_output, next_probe); it was written by an older isph");
+    throw IoError(path +
+                  ": the frame lacks the restart data (datasets group, mass and reference_position, "
+                  "attributes next_frame, next_output, next_probe); it was written by an older isph");
   return {path, std::move(frame)};
 }
 
@@ -124,8 +126,11 @@ template <int Dim>
 class Simulation {
  public:
   Simulation(const Case& c, const RunOptions& options)
-      : case_(c), dir_(output_directory(c, options)), options_(options),
-        system_(c, build_scene<Dim>(c), Communicator(PETSC_COMM_WORLD)), probes_(c.probes, system_.groups),
+      : case_(c),
+        dir_(output_directory(c, options)),
+        options_(options),
+        system_(c, build_scene<Dim>(c), Communicator(PETSC_COMM_WORLD)),
+        probes_(c.probes, system_.groups),
         gauges_(c.gauges, system_.groups) {
     const bool restart = !options.restart.empty();
     if (restart) restore(options.restart);
@@ -148,10 +153,10 @@ class Simulation {
     std::vector<std::string> force_columns{"time"};
     for (const auto& n : wall_force_columns(system_)) force_columns.push_back(n);
     if (!system_.groups.empty()) force_csv_ = CsvWriter(dir_ + "/forces.csv", force_columns, root, restart);
-    log_csv_ = CsvWriter(dir_ + "/log.csv",
-                         {"step", "time", "dt", "ksp_iterations", "ksp_residual", "n_fluid", "n_surface",
-                          "step_seconds"},
-                         root, restart);
+    log_csv_ =
+        CsvWriter(dir_ + "/log.csv",
+                  {"step", "time", "dt", "ksp_iterations", "ksp_residual", "n_fluid", "n_surface", "step_seconds"},
+                  root, restart);
     n_fluid_ = system_.global_count(Kind::fluid);
     n_wall_ = system_.global_count(Kind::fixed_wall) + system_.global_count(Kind::moving_wall);
   }
@@ -168,8 +173,8 @@ class Simulation {
                 << n_fluid_ << " fluid + " << n_wall_ << " wall particles, " << comm.size() << " process(es), PPE "
                 << scheme_->solver_description() << ", output in " << dir_ << "\n";
       if (!restart_from_.empty())
-        std::cout << "# restarted from " << restart_from_ << " at t = " << state_.time << " s, step "
-                  << state_.step << "\n";
+        std::cout << "# restarted from " << restart_from_ << " at t = " << state_.time << " s, step " << state_.step
+                  << "\n";
       std::cout << std::flush;
     }
     ProgressLine progress(end, options_.progress && comm.is_root());
@@ -237,9 +242,9 @@ class Simulation {
     if (comm.is_root())
       std::cout << "# done: " << steps << " steps to t = " << state_.time << " s in " << wall
                 << " s wall time; mean PPE iterations " << (steps ? static_cast<double>(ksp_total_) / steps : 0.0)
-                << ", max " << ksp_max_ << (n_deleted_ ? "; " + std::to_string(n_deleted_) +
-                                                             " particles left the domain and were deleted"
-                                                       : std::string())
+                << ", max " << ksp_max_
+                << (n_deleted_ ? "; " + std::to_string(n_deleted_) + " particles left the domain and were deleted"
+                               : std::string())
                 << "\n";
   }
 
@@ -341,8 +346,8 @@ class Simulation {
     }
     if (system_.comm.any(!problem.empty())) {
       std::ostringstream msg;
-      msg << "step " << state_.step << ", t = " << state_.time << " s: "
-          << (problem.empty() ? "a particle on another process failed" : problem);
+      msg << "step " << state_.step << ", t = " << state_.time
+          << " s: " << (problem.empty() ? "a particle on another process failed" : problem);
       throw RunError(msg.str());
     }
     if (system_.comm.sum(n_outside) > 0) {
@@ -416,7 +421,7 @@ class Simulation {
       write_frame(dir_ + "/frames", name, system_.particles, state_, system_.comm);
       probe_csv_.flush();
       gauge_csv_.flush();
-    force_csv_.flush();
+      force_csv_.flush();
       log_csv_.flush();
       return dir_ + "/frames/" + name;
     } catch (const std::exception&) {

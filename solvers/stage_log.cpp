@@ -7,8 +7,8 @@ namespace isph {
 namespace {
 // Event names as -log_view prints them (it truncates long names, so keep them short).
 constexpr std::array<const char*, static_cast<int>(Stage::count)> event_names = {
-    "isphNeighbours", "isphFreeSurface", "isphPredict", "isphAssemblePPE",
-    "isphSolvePPE",   "isphCorrect",     "isphAdvance", "isphShift",       "isphOutput"};
+    "isphNeighbours", "isphFreeSurface", "isphPredict", "isphAssemblePPE", "isphSolvePPE",
+    "isphCorrect",    "isphAdvance",     "isphShift",   "isphOutput"};
 }  // namespace
 
 StageLog::StageLog() {

@@ -146,8 +146,7 @@ void WcsphScheme<Dim>::rates(std::vector<double>& drho, std::vector<Vec<Dim>>& d
         coeff += -alpha * c0_ * mu / (0.5 * (rho_i + rho_j));
       }
       acc -= m_j * coeff * pair.grad;
-      if (nu > 0.0)
-        acc += (2.0 * nu * (m_j / rho_j) * pair.laplacian_factor(eta2)) * (u_visc_[i] - u_visc_[j]);
+      if (nu > 0.0) acc += (2.0 * nu * (m_j / rho_j) * pair.laplacian_factor(eta2)) * (u_visc_[i] - u_visc_[j]);
     }
     drho[i] = d_rho;
     du[i] = acc + force;

@@ -1,12 +1,14 @@
 #pragma once
 // Weakly compressible SPH (book section 1.3.1), the comparison scheme.
 //
-//   equation of state (1-1):  p = B [(rho/rho0)^gamma - 1], B = c0^2 rho0 / gamma, gamma = 7   (or p = c0^2 (rho - rho0))
-//   continuity (1-17):        D rho_i/Dt = sum_j m_j (u_i - u_j) . grad_i W_ij + delta-SPH diffusion
-//   momentum (1-15):          D u_i/Dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + nu lap(u) + g + f
-//   artificial viscosity (1-18), Monaghan:  Pi_ij = -alpha h c0 mu_ij / rho_bar_ij,  mu_ij = u_ij . r_ij / (r_ij^2 + eta^2)
+//   equation of state (1-1):  p = B [(rho/rho0)^gamma - 1], B = c0^2 rho0 / gamma, gamma = 7   (or p = c0^2 (rho -
+//   rho0)) continuity (1-17):        D rho_i/Dt = sum_j m_j (u_i - u_j) . grad_i W_ij + delta-SPH diffusion momentum
+//   (1-15):          D u_i/Dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + nu lap(u) + g + f
+//   artificial viscosity (1-18), Monaghan:  Pi_ij = -alpha h c0 mu_ij / rho_bar_ij,  mu_ij = u_ij . r_ij / (r_ij^2 +
+//   eta^2)
 //                                           for approaching pairs (u_ij . r_ij < 0), 0 otherwise
-//   delta-SPH (Molteni & Colagrossi 2009):  delta h c0 sum_j V_j psi_ij . grad_i W_ij,  psi_ij = 2 (rho_j - rho_i - rho_H) r_ji / r^2
+//   delta-SPH (Molteni & Colagrossi 2009):  delta h c0 sum_j V_j psi_ij . grad_i W_ij,  psi_ij = 2 (rho_j - rho_i -
+//   rho_H) r_ji / r^2
 //     with rho_H the hydrostatic density difference between j and i (Fourtakas et al. 2019), so that still water
 //     is an equilibrium of the diffusion; the fluid starts from hydrostatic density (start()).
 //

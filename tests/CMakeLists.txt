@@ -78,6 +78,13 @@ isph_add_test(test_free_surface SOURCES test_free_surface.cpp LABELS unit)
 isph_add_test(test_case_reader SOURCES test_case_reader.cpp LABELS unit)
 isph_add_test(test_motion SOURCES test_motion.cpp LABELS unit)
 
+# The C++ style of .clang-format (tools/format applies it): CI fails on a file that drifts from it.
+find_program(ISPH_CLANG_FORMAT clang-format)
+if(ISPH_CLANG_FORMAT)
+  add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/format --check)
+  set_tests_properties(format_check PROPERTIES LABELS style TIMEOUT 120)
+endif()
+
 # Test directories with their own CMakeLists.txt (e.g. cli/, integration/) are added here with add_subdirectory();
 # they may define their own registration helpers and labels.
 add_subdirectory(cli)

@@ -17,11 +17,11 @@ using isph::Override;
 
 // A valid case; line numbers matter for the messages checked below.
 const std::vector<std::string> base_lines = {
-    "name: t",                                                          // line 1
-    "dimension: 2",                                                     // line 2
-    "particle_spacing: 0.01",                                           // line 3
-    "time: {end: 1.0}",                                                 // line 4
-    "geometry:",                                                        // line 5
+    "name: t",                                                         // line 1
+    "dimension: 2",                                                    // line 2
+    "particle_spacing: 0.01",                                          // line 3
+    "time: {end: 1.0}",                                                // line 4
+    "geometry:",                                                       // line 5
     "  - {type: tank, min: [0, 0], max: [0.3, 0.3], open_top: true}",  // line 6
     "  - {type: fluid_box, min: [0, 0], max: [0.3, 0.2]}",             // line 7
 };
@@ -109,7 +109,8 @@ particle_spacing: 0.02
 time: {end: 1.0}
 geometry:
   - {type: fluid_box, min: [0, 0, 0], max: [0.2, 0.2, 0.2]}
-)", "test3.yaml");
+)",
+                                             "test3.yaml");
   CHECK(c3.gravity == std::vector<double>{0.0, 0.0, -9.81});
   CHECK(c3.free_surface.threshold == 2.4);
 }
@@ -131,8 +132,8 @@ TEST_CASE("an unknown key is an InputError naming the key and its file:line", "[
 
 TEST_CASE("a value of the wrong type is an InputError naming the key and the value", "[case]") {
   const std::string word = read_error(with_line(3, "particle_spacing: abc"));
-  CHECK_THAT(word, Contains("test.yaml:3") && Contains("particle_spacing") && Contains("'abc'") &&
-                       Contains("not a number"));
+  CHECK_THAT(word,
+             Contains("test.yaml:3") && Contains("particle_spacing") && Contains("'abc'") && Contains("not a number"));
   const std::string list = read_error(with_line(3, "particle_spacing: [1, 2]"));
   CHECK_THAT(list, Contains("particle_spacing") && Contains("a list"));
   // Decimal numbers only: no hexadecimal, no inf/nan.
@@ -156,8 +157,8 @@ TEST_CASE("a value of the wrong type is an InputError naming the key and the val
 
 TEST_CASE("a negative or zero particle spacing is an InputError", "[case]") {
   const std::string negative = read_error(with_line(3, "particle_spacing: -0.01"));
-  CHECK_THAT(negative, Contains("test.yaml:3") && Contains("particle_spacing") && Contains("-0.01") &&
-                           Contains("positive"));
+  CHECK_THAT(negative,
+             Contains("test.yaml:3") && Contains("particle_spacing") && Contains("-0.01") && Contains("positive"));
   CHECK_THAT(read_error(with_line(3, "particle_spacing: 0")), Contains("particle_spacing") && Contains("positive"));
   // Other range checks work the same way.
   CHECK_THAT(read_error(with_inserted(4, "kernel: {h_over_dx: 5}")), Contains("kernel.h_over_dx") && Contains("5"));
@@ -199,8 +200,8 @@ TEST_CASE("empty, non-mapping and malformed case files are InputErrors", "[case]
 TEST_CASE("--set overrides change values, including nested keys and list items", "[case]") {
   const isph::Case c = isph::read_case_text(base_text, "test.yaml",
                                             {{"particle_spacing", "0.02"},
-                                             {"time.end", "2.5"},                // inside an existing flow mapping
-                                             {"kernel.h_over_dx", "1.5"},        // a mapping absent from the file
+                                             {"time.end", "2.5"},          // inside an existing flow mapping
+                                             {"kernel.h_over_dx", "1.5"},  // a mapping absent from the file
                                              {"kernel.type", "quintic_spline"},
                                              {"geometry.1.max", "[0.25, 0.15]"},  // a list item
                                              {"geometry.0.open_top", "false"},
@@ -214,14 +215,15 @@ TEST_CASE("--set overrides change values, including nested keys and list items",
   CHECK_FALSE(c.geometry[0].open_top);
   CHECK(c.gravity == std::vector<double>{0.0, -1.0});
   // Later overrides win over earlier ones.
-  const isph::Case twice = isph::read_case_text(base_text, "test.yaml",
-                                                {{"particle_spacing", "0.02"}, {"particle_spacing", "0.005"}});
+  const isph::Case twice =
+      isph::read_case_text(base_text, "test.yaml", {{"particle_spacing", "0.02"}, {"particle_spacing", "0.005"}});
   CHECK(twice.particle_spacing == 0.005);
   // A case given entirely on the command line.
-  const isph::Case from_nothing = isph::read_case_text(
-      "", "none.yaml",
-      {{"name", "cli"}, {"particle_spacing", "0.05"}, {"time.end", "1"},
-       {"geometry", "[{type: fluid_box, min: [0, 0], max: [1, 1]}]"}});
+  const isph::Case from_nothing = isph::read_case_text("", "none.yaml",
+                                                       {{"name", "cli"},
+                                                        {"particle_spacing", "0.05"},
+                                                        {"time.end", "1"},
+                                                        {"geometry", "[{type: fluid_box, min: [0, 0], max: [1, 1]}]"}});
   CHECK(from_nothing.name == "cli");
   CHECK(from_nothing.geometry.size() == 1);
 }
@@ -246,8 +248,9 @@ TEST_CASE("a bad --set override is an InputError naming the override", "[case]")
 TEST_CASE("the resolved configuration reads back to the same case", "[case]") {
   // case_to_yaml is saved as config.yaml and documented to reproduce the run: reading it back must give the same
   // resolved case, so writing that again gives the same text.
-  const isph::Case c = isph::read_case_text(with_inserted(4, "scheme: wcsph\nwcsph: {sound_speed: 30}\nprobes: "
-                                                             "[{name: bottom, position: [0.15, 0.0]}]"),
+  const isph::Case c = isph::read_case_text(with_inserted(4,
+                                                          "scheme: wcsph\nwcsph: {sound_speed: 30}\nprobes: "
+                                                          "[{name: bottom, position: [0.15, 0.0]}]"),
                                             "test.yaml");
   const std::string yaml = case_to_yaml(c);
   const isph::Case back = isph::read_case_text(yaml, "config.yaml");
@@ -267,12 +270,12 @@ TEST_CASE("geometry errors of build_scene are InputErrors naming the block", "[c
   CHECK(scene_error<2>(base_text).empty());
 
   // Fluid overlapping a wall box (no tank).
-  const std::string in_wall = scene_error<2>(join({"name: t", "dimension: 2", "particle_spacing: 0.01",
-                                                   "time: {end: 1.0}", "geometry:",
-                                                   "  - {type: wall_box, min: [0.1, 0], max: [0.2, 0.1]}",
-                                                   "  - {type: fluid_box, min: [0, 0], max: [0.3, 0.2]}"}));
-  CHECK_THAT(in_wall, Contains("test.yaml:7") && Contains("fluid_box overlaps the wall_box") &&
-                          Contains("test.yaml:6"));
+  const std::string in_wall =
+      scene_error<2>(join({"name: t", "dimension: 2", "particle_spacing: 0.01", "time: {end: 1.0}",
+                           "geometry:", "  - {type: wall_box, min: [0.1, 0], max: [0.2, 0.1]}",
+                           "  - {type: fluid_box, min: [0, 0], max: [0.3, 0.2]}"}));
+  CHECK_THAT(in_wall,
+             Contains("test.yaml:7") && Contains("fluid_box overlaps the wall_box") && Contains("test.yaml:6"));
 
   // Fluid reaching outside every tank.
   const std::string outside = scene_error<2>(with_line(7, "  - {type: fluid_box, min: [0, 0], max: [0.4, 0.2]}"));

@@ -99,12 +99,14 @@ template <int Dim>
 void check_free_block(double length, double dx, bool scan) {
   const std::string dim = std::to_string(Dim);
   const std::string l = std::to_string(length);  // 0.3 and 0.24: exact in six decimals
-  const std::string box = Dim == 2 ? "min: [0, 0], max: [" + l + ", " + l + "]"
-                                   : "min: [0, 0, 0], max: [" + l + ", " + l + ", " + l + "]";
-  const isph::Case c = isph::read_case_text("name: block\ndimension: " + dim + "\nparticle_spacing: " +
-                                                std::to_string(dx) + "\ntime: {end: 1.0}\ngeometry:\n  - {type: "
-                                                "fluid_box, " + box + "}\n",
-                                            "block.yaml");
+  const std::string box =
+      Dim == 2 ? "min: [0, 0], max: [" + l + ", " + l + "]" : "min: [0, 0, 0], max: [" + l + ", " + l + ", " + l + "]";
+  const isph::Case c =
+      isph::read_case_text("name: block\ndimension: " + dim + "\nparticle_spacing: " + std::to_string(dx) +
+                               "\ntime: {end: 1.0}\ngeometry:\n  - {type: "
+                               "fluid_box, " +
+                               box + "}\n",
+                           "block.yaml");
   auto s = make_system<Dim>(c);
   isph::FreeSurfaceFields<Dim> fields;
   const auto n_flagged = isph::detect_free_surface(s, parameters_of(c, scan), fields);
@@ -137,10 +139,10 @@ void check_free_block(double length, double dx, bool scan) {
   REQUIRE(second.n > 0);
   REQUIRE(inside.n > 0);
   if (scan)
-    std::printf("dimension %d, free block, Wendland C2, h/dx = %.1f: div(r) outer row %.4f..%.4f, second row "
-                "%.4f..%.4f, interior %.4f..%.4f; threshold %.2f\n",
-                Dim, c.kernel.h_over_dx, top.lo, top.hi, second.lo, second.hi, inside.lo, inside.hi,
-                c.free_surface.threshold);
+    std::printf(
+        "dimension %d, free block, Wendland C2, h/dx = %.1f: div(r) outer row %.4f..%.4f, second row "
+        "%.4f..%.4f, interior %.4f..%.4f; threshold %.2f\n",
+        Dim, c.kernel.h_over_dx, top.lo, top.hi, second.lo, second.hi, inside.lo, inside.hi, c.free_surface.threshold);
   // The default threshold must separate the rows (that is how it was chosen, see case_reader.cpp).
   CHECK(top.hi < c.free_surface.threshold);
   CHECK(second.lo > c.free_surface.threshold);
@@ -159,8 +161,8 @@ void check_free_block(double length, double dx, bool scan) {
 /// that wherever the support is cut), the umbrella scan must still flag exactly the outer layer: the particles
 /// below it find the outer layer in their umbrella, the outer ones find nothing above them.
 template <int Dim>
-void check_umbrella_scan_alone(const std::string& case_text, const std::function<bool(const ParticleSystem<Dim>&,
-                                                                                      std::size_t)>& expected) {
+void check_umbrella_scan_alone(const std::string& case_text,
+                               const std::function<bool(const ParticleSystem<Dim>&, std::size_t)>& expected) {
   const isph::Case c = isph::read_case_text(case_text, "scan.yaml");
   auto s = make_system<Dim>(c);
   isph::FreeSurfaceParameters parameters;
@@ -254,11 +256,13 @@ particle_spacing: 0.01
 time: {end: 1.0}
 geometry:
   - {type: fluid_box, min: [0, 0], max: [0.2, 0.1]}
-)", [](const ParticleSystem<2>& s, std::size_t i) {
-    const Vec<2>& x = s.particles.position[i];
-    return x[0] < 0.01 || x[0] > 0.19 || x[1] < 0.01 || x[1] > 0.09;
-  });
-  check_umbrella_scan_alone<2>(R"(
+)",
+                               [](const ParticleSystem<2>& s, std::size_t i) {
+                                 const Vec<2>& x = s.particles.position[i];
+                                 return x[0] < 0.01 || x[0] > 0.19 || x[1] < 0.01 || x[1] > 0.09;
+                               });
+  check_umbrella_scan_alone<2>(
+      R"(
 name: tank2d
 dimension: 2
 particle_spacing: 0.01
@@ -266,8 +270,10 @@ time: {end: 1.0}
 geometry:
   - {type: tank, min: [0, 0], max: [0.3, 0.3], open_top: true}
   - {type: fluid_box, min: [0, 0], max: [0.3, 0.2]}
-)", [](const ParticleSystem<2>& s, std::size_t i) { return s.particles.position[i][1] > 0.19; });
-  check_umbrella_scan_alone<3>(R"(
+)",
+      [](const ParticleSystem<2>& s, std::size_t i) { return s.particles.position[i][1] > 0.19; });
+  check_umbrella_scan_alone<3>(
+      R"(
 name: tank3d
 dimension: 3
 particle_spacing: 0.02
@@ -275,5 +281,6 @@ time: {end: 1.0}
 geometry:
   - {type: tank, min: [0, 0, 0], max: [0.2, 0.2, 0.3], open_top: true}
   - {type: fluid_box, min: [0, 0, 0], max: [0.2, 0.2, 0.16]}
-)", [](const ParticleSystem<3>& s, std::size_t i) { return s.particles.position[i][2] > 0.14; });
+)",
+      [](const ParticleSystem<3>& s, std::size_t i) { return s.particles.position[i][2] > 0.14; });
 }

@@ -29,12 +29,10 @@ constexpr double test_h = 0.037;
 /// equals the true integral to rounding.
 template <int Dim>
 double radial_integral(const Kernel<Dim>& kernel) {
-  static const double nodes[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                                  -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                                  0.7966664774136267,  0.9602898564975363};
-  static const double weights[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                                    0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                                    0.2223810344533745, 0.1012285362903763};
+  static const double nodes[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+                                  0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
+  static const double weights[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
+                                    0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
   const double h = kernel.h();
   const double shell = Dim == 2 ? 2.0 * M_PI : 4.0 * M_PI;
   const int n_intervals = static_cast<int>(std::lround(kernel.support_radius() / h));
@@ -187,9 +185,7 @@ TEST_CASE("kernel integrates to one over its support", "[kernels]") {
 
 // The 3D quintic constant found in the literature, 3/(359 pi), is wrong: int_0^3 [(3-q)^5 - 6(2-q)^5 + 15(1-q)^5]
 // 4 pi q^2 dq = 120 pi, so the constant is 1/(120 pi); with 3/(359 pi) the kernel integrates to 1.00279.
-TEST_CASE("quintic spline in 3D integrates to one", "[kernels]") {
-  check_normalisation<3>(KernelType::quintic_spline);
-}
+TEST_CASE("quintic spline in 3D integrates to one", "[kernels]") { check_normalisation<3>(KernelType::quintic_spline); }
 
 TEST_CASE("kernel derivative matches a central difference of the value", "[kernels]") {
   for (KernelType type : all_types) {

@@ -38,8 +38,8 @@ double derivative_mismatch(const Motion& motion, double t0, double t1, double h)
     const double v = (p.displacement[0] - m.displacement[0]) / (2 * h);
     const double a = (p.displacement[0] - 2 * c.displacement[0] + m.displacement[0]) / (h * h);
     const double w = (p.angle - m.angle) / (2 * h);
-    worst = std::max({worst, std::abs(v - c.velocity[0]), std::abs(a - c.acceleration[0]),
-                      std::abs(w - c.angular_velocity)});
+    worst = std::max(
+        {worst, std::abs(v - c.velocity[0]), std::abs(a - c.acceleration[0]), std::abs(w - c.angular_velocity)});
   }
   return worst;
 }

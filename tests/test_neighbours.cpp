@@ -64,8 +64,7 @@ std::vector<std::vector<std::int32_t>> brute_force_neighbours(const std::vector<
 }
 
 template <int Dim>
-void check_against_brute_force(std::size_t n, double radius, double cell_factor, std::size_t n_query,
-                               unsigned seed) {
+void check_against_brute_force(std::size_t n, double radius, double cell_factor, std::size_t n_query, unsigned seed) {
   Box<Dim> box;
   box.lo = Vec<Dim>::Constant(-0.2);
   box.hi = Vec<Dim>::Constant(0.8);

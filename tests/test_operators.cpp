@@ -45,14 +45,14 @@ std::string vector_text(double v) {
 /// block itself and every axis is periodic, so that every particle has a full support.
 template <int Dim>
 ParticleSystem<Dim> make_block(double extent, double dx, bool periodic) {
-  std::string text = "name: block\ndimension: " + std::to_string(Dim) +
-                     "\nparticle_spacing: " + number_text(dx) + "\ntime: {end: 1.0}\n";
+  std::string text = "name: block\ndimension: " + std::to_string(Dim) + "\nparticle_spacing: " + number_text(dx) +
+                     "\ntime: {end: 1.0}\n";
   if (periodic) {
     text += "domain: {min: " + vector_text<Dim>(0.0) + ", max: " + vector_text<Dim>(extent) + "}\n";
     text += std::string("periodic: ") + (Dim == 2 ? "[true, true]" : "[true, true, true]") + "\n";
   }
-  text += "geometry:\n  - {type: fluid_box, min: " + vector_text<Dim>(0.0) + ", max: " + vector_text<Dim>(extent) +
-          "}\n";
+  text +=
+      "geometry:\n  - {type: fluid_box, min: " + vector_text<Dim>(0.0) + ", max: " + vector_text<Dim>(extent) + "}\n";
   const isph::Case c = isph::read_case_text(text, "block.yaml");
   ParticleSystem<Dim> s(c, isph::build_scene<Dim>(c));
   s.update_neighbours(0);
@@ -80,8 +80,7 @@ std::vector<double> sample(const ParticleSystem<Dim>& s, const std::function<dou
 }
 
 template <int Dim>
-std::vector<Vec<Dim>> sample_vector(const ParticleSystem<Dim>& s,
-                                    const std::function<Vec<Dim>(const Vec<Dim>&)>& u) {
+std::vector<Vec<Dim>> sample_vector(const ParticleSystem<Dim>& s, const std::function<Vec<Dim>(const Vec<Dim>&)>& u) {
   std::vector<Vec<Dim>> v(s.particles.size());
   for (std::size_t j = 0; j < v.size(); ++j) v[j] = u(s.particles.position[j]);
   return v;
@@ -216,8 +215,10 @@ void check_linear_gradient() {
     worst_plain = std::max(worst_plain, (plain - b).norm() / b.norm());
     worst_plain_vs_lattice = std::max(worst_plain_vs_lattice, (plain - m * b).norm() / b.norm());
   }
-  std::printf("dimension %d: linear gradient, max relative error corrected %.2e, uncorrected %.2e; lattice moment "
-              "m = %.6f\n", Dim, worst_corrected, worst_plain, m);
+  std::printf(
+      "dimension %d: linear gradient, max relative error corrected %.2e, uncorrected %.2e; lattice moment "
+      "m = %.6f\n",
+      Dim, worst_corrected, worst_plain, m);
   // Corrected: L_i M_i b = b exactly in exact arithmetic (the difference form annihilates constants and M_i is the
   // exact response to a linear field). Rounding: sums of ~20 (2D) / ~75 (3D) terms of size O(1) with cond(M) ~ 1
   // give ~1e-15 (measured 2e-15); 1e-10 is a safe bound that any wrong correction (errors of order |m - 1|,
@@ -235,8 +236,7 @@ void check_linear_gradient() {
 
 }  // namespace
 
-TEST_CASE("corrected SPH gradient is exact for a linear field; uncorrected within the lattice error",
-          "[operators]") {
+TEST_CASE("corrected SPH gradient is exact for a linear field; uncorrected within the lattice error", "[operators]") {
   check_linear_gradient<2>();
   check_linear_gradient<3>();
 }
@@ -280,8 +280,10 @@ void check_quadratic_laplacian() {
     hi = std::max(hi, lap);
     worst_linear = std::max(worst_linear, std::abs(laplacian(s, g, i)));
   }
-  std::printf("dimension %d: Laplacian (1-8) of a quadratic, exact %.1f, SPH in [%.6f, %.6f], lattice factor "
-              "c = %.6f; of a linear field max |lap| %.1e\n", Dim, exact, lo, hi, c, worst_linear);
+  std::printf(
+      "dimension %d: Laplacian (1-8) of a quadratic, exact %.1f, SPH in [%.6f, %.6f], lattice factor "
+      "c = %.6f; of a linear field max |lap| %.1e\n",
+      Dim, exact, lo, hi, c, worst_linear);
   // The sign convention: with F_ij < 0, lap f > 0 for a convex f; a flipped sign gives about -exact.
   CHECK(lo > 0.0);
   // On the lattice the odd moments vanish by symmetry and the second moment is isotropic, so (1-8) returns
@@ -328,8 +330,10 @@ void check_linear_divergence() {
     worst_plain_vs_lattice = std::max(worst_plain_vs_lattice, std::abs(plain - m * exact));
     worst_corrected = std::max(worst_corrected, std::abs(divergence(s, u, i, true) - exact));
   }
-  std::printf("dimension %d: divergence (1-9) of a linear field, exact %.2f, max error uncorrected %.2e, corrected "
-              "%.2e\n", Dim, exact, worst_plain, worst_corrected);
+  std::printf(
+      "dimension %d: divergence (1-9) of a linear field, exact %.2f, max error uncorrected %.2e, corrected "
+      "%.2e\n",
+      Dim, exact, worst_plain, worst_corrected);
   // (1-9) gives trace(A M_i) = m trace(A) on the lattice (the off-diagonal A_ab meet zero off-diagonal moments):
   // to rounding (1e-10, as for the gradient). The error against trace(A) is then |m - 1| trace(A) < 3% trace(A)
   // (see the gradient test for m). With L_i it is trace(L_i A M_i) = trace(A) exactly.
@@ -382,7 +386,9 @@ Vec<Dim> wave_gradient(const Vec<Dim>& x) {
 }
 
 template <int Dim>
-double wave_laplacian(const Vec<Dim>& x) { return -Dim * two_pi * two_pi * wave<Dim>(x); }
+double wave_laplacian(const Vec<Dim>& x) {
+  return -Dim * two_pi * two_pi * wave<Dim>(x);
+}
 
 /// Move every owned particle by a uniform random offset of up to `fraction` dx per component (then the periodic
 /// halo wraps them and builds ghosts from the moved positions).
@@ -396,10 +402,10 @@ void perturb(ParticleSystem<Dim>& s, double fraction, unsigned seed) {
 }
 
 struct ConvergenceErrors {
-  double gradient = 0.0;    ///< RMS |grad_sph f - grad f| / RMS |grad f|, corrected gradient of the wave f
-  double divergence = 0.0;  ///< the same for the corrected divergence of u = grad f (div u = lap f)
-  double quadratic = 0.0;   ///< RMS |grad_sph q - grad q| (absolute), corrected gradient of a quadratic q
-  double laplacian = 0.0;   ///< RMS |lap_sph f - c lap f| / RMS |lap f|, c from a quadratic on the same lattice
+  double gradient = 0.0;       ///< RMS |grad_sph f - grad f| / RMS |grad f|, corrected gradient of the wave f
+  double divergence = 0.0;     ///< the same for the corrected divergence of u = grad f (div u = lap f)
+  double quadratic = 0.0;      ///< RMS |grad_sph q - grad q| (absolute), corrected gradient of a quadratic q
+  double laplacian = 0.0;      ///< RMS |lap_sph f - c lap f| / RMS |lap f|, c from a quadratic on the same lattice
   double laplacian_raw = 0.0;  ///< RMS |lap_sph f - lap f| / RMS |lap f|
 };
 
@@ -450,17 +456,20 @@ void check_convergence_on_perturbed_lattice(int n0) {
   ConvergenceErrors e[3];
   for (int level = 0; level < 3; ++level) e[level] = measure_errors<Dim>(n0 << level, perturbation, 100 + level);
   for (int level = 0; level < 3; ++level)
-    std::printf("dimension %d, perturbed lattice, dx = 1/%d: corrected gradient %.3e, corrected divergence %.3e, "
-                "quadratic gradient %.3e\n", Dim, n0 << level, e[level].gradient, e[level].divergence,
-                e[level].quadratic);
+    std::printf(
+        "dimension %d, perturbed lattice, dx = 1/%d: corrected gradient %.3e, corrected divergence %.3e, "
+        "quadratic gradient %.3e\n",
+        Dim, n0 << level, e[level].gradient, e[level].divergence, e[level].quadratic);
   double p_grad[2], p_div[2], p_quad[2];
   for (int k = 0; k < 2; ++k) {
     p_grad[k] = order(e[k].gradient, e[k + 1].gradient);
     p_div[k] = order(e[k].divergence, e[k + 1].divergence);
     p_quad[k] = order(e[k].quadratic, e[k + 1].quadratic);
   }
-  std::printf("dimension %d: observed orders: gradient %.2f %.2f, divergence %.2f %.2f, quadratic gradient %.2f "
-              "%.2f\n", Dim, p_grad[0], p_grad[1], p_div[0], p_div[1], p_quad[0], p_quad[1]);
+  std::printf(
+      "dimension %d: observed orders: gradient %.2f %.2f, divergence %.2f %.2f, quadratic gradient %.2f "
+      "%.2f\n",
+      Dim, p_grad[0], p_grad[1], p_div[0], p_div[1], p_quad[0], p_quad[1]);
   // Expected order 1. The corrected operators are exact for linear fields (first-order consistent); the leading
   // error is the second-order Taylor term L_i sum_j V_j (r_ji^T H r_ji / 2) grad_i W_ij. On a regular lattice it
   // cancels by symmetry; on a disordered one it is O(h |H|) with a coefficient set by the (fixed, relative)
@@ -489,8 +498,10 @@ void check_laplacian_convergence_on_regular_lattice(int n0) {
   ConvergenceErrors e[3];
   for (int level = 0; level < 3; ++level) e[level] = measure_errors<Dim>(n0 << level, 0.0, 0);
   for (int level = 0; level < 3; ++level)
-    std::printf("dimension %d, regular lattice, dx = 1/%d: Laplacian (1-8) error %.3e after removing the lattice "
-                "factor, %.3e before\n", Dim, n0 << level, e[level].laplacian, e[level].laplacian_raw);
+    std::printf(
+        "dimension %d, regular lattice, dx = 1/%d: Laplacian (1-8) error %.3e after removing the lattice "
+        "factor, %.3e before\n",
+        Dim, n0 << level, e[level].laplacian, e[level].laplacian_raw);
   const double p[2] = {order(e[0].laplacian, e[1].laplacian), order(e[1].laplacian, e[2].laplacian)};
   std::printf("dimension %d: observed orders of the Laplacian %.2f %.2f\n", Dim, p[0], p[1]);
   // (1-8) is not consistent in the limit dx -> 0 at fixed h/dx: it returns c lap f with the lattice factor c of

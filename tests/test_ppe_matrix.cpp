@@ -163,8 +163,7 @@ void check_matrix_structure(const char* text) {
       // Symmetry: F_ij = F_ji and V_i = V_j, so A_ij = A_ji up to rounding (in fact bit for bit: the pair terms
       // are computed from r_ij and r_ji = -r_ij with the same floating-point operations). 1e-13 relative.
       const auto transpose = entry.find({sys.col[k], r});
-      asymmetric += transpose == entry.end() ||
-                    std::abs(transpose->second - sys.val[k]) > 1e-13 * std::abs(sys.val[k]);
+      asymmetric += transpose == entry.end() || std::abs(transpose->second - sys.val[k]) > 1e-13 * std::abs(sys.val[k]);
     }
     // Weak diagonal dominance (with non-positive off-diagonals this makes A an M-matrix once a surface row pins
     // every connected patch); tolerance: rounding of a sum of ~20-80 terms.
@@ -254,8 +253,10 @@ void check_hydrostatic_solution(const char* text) {
     const double y = p.position[sys.particle[r]][Dim - 1];
     worst = std::max(worst, std::abs(pressure[r] - s.rho0 * g * (y_top - y)));
   }
-  std::printf("dimension %d: hydrostatic PPE solution, max |p - rho0 g (y_top - y)| = %.3e Pa (%.1e of the bottom "
-              "pressure %.1f Pa)\n", Dim, worst, worst / p_bottom, p_bottom);
+  std::printf(
+      "dimension %d: hydrostatic PPE solution, max |p - rho0 g (y_top - y)| = %.3e Pa (%.1e of the bottom "
+      "pressure %.1f Pa)\n",
+      Dim, worst, worst / p_bottom, p_bottom);
   // The linear hydrostatic field satisfies every row exactly: surface rows p = 0 on the top row y_top; interior
   // rows because the Neumann ghosts p_j = p_i + rho0 g . (r_j - r_i) reproduce it at the walls and m_i . G is
   // exactly what the missing neighbours above a cut support would contribute (ppe_assembly.hpp). What remains is

@@ -17,7 +17,8 @@
  * the fastest repeat too ("fastest_seconds").
  *
  * Output: one JSON object on stdout, e.g.
- *   {"n_unknowns": 160000, "grid": 400, "nnz": 798400, "iterations": 5, "rtol": 1e-08, ..., "seconds_per_unknown": 9.5e-07, ...}
+ *   {"n_unknowns": 160000, "grid": 400, "nnz": 798400, "iterations": 5, "rtol": 1e-08, ...,
+ * "seconds_per_unknown": 9.5e-07, ...}
  *
  * Usage: bench_floor -n N [-repeat R] [-min_seconds T] [-rhs random|smooth] [-floor_ksp_view] [-ksp_* ...] [-pc_* ...]
  */
@@ -27,12 +28,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int compare_double(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
+static int compare_double(const void* a, const void* b) {
+  const double x = *(const double*)a, y = *(const double*)b;
   return (x > y) - (x < y);
 }
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
   PetscCall(PetscInitialize(&argc, &argv, NULL,
                             "bench_floor: KSPCG + hypre BoomerAMG on a 2D 5-point Laplacian (see the file header)\n"));
   PetscInt n_target = 10000, repeat = 3;
@@ -81,7 +82,7 @@ int main(int argc, char **argv) {
   Vec b, x;
   PetscCall(MatCreateVecs(a, &x, &b));
   if (!strcmp(rhs_kind, "smooth")) {
-    PetscScalar *bb;
+    PetscScalar* bb;
     PetscCall(VecGetArray(b, &bb));
     for (PetscInt r = lo; r < hi; ++r) {
       const PetscInt i = r % m, j = r / m;

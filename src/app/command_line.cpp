@@ -49,8 +49,7 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     cl.command = "version";
     return cl;
   }
-  if (first != "run" && first != "compare")
-    throw InputError("unknown command '" + first + "' (try: isph --help)");
+  if (first != "run" && first != "compare") throw InputError("unknown command '" + first + "' (try: isph --help)");
   cl.command = first;
   bool in_petsc_option = false;
   for (int k = 2; k < argc; ++k) {
@@ -72,15 +71,15 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
     } else if (a == "--set" || a.rfind("--set=", 0) == 0) {
       const std::string kv = value_of("--set");
       const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw InputError("--set needs key.path=value, got '" + kv + "'");
+      if (eq == std::string::npos || eq == 0) throw InputError("--set needs key.path=value, got '" + kv + "'");
       cl.overrides.push_back({kv.substr(0, eq), kv.substr(eq + 1)});
       in_petsc_option = false;
     } else if (a == "--help") {
       cl.command = "help";
       return cl;
     } else if (a.rfind("--", 0) == 0) {
-      throw InputError("unknown option '" + a + "' (our options have two dashes: --out, --set; PETSc options "
+      throw InputError("unknown option '" + a +
+                       "' (our options have two dashes: --out, --set; PETSc options "
                        "have one, e.g. -ppe_ksp_type)");
     } else if (!a.empty() && a[0] == '-') {
       cl.petsc_args.push_back(a);

@@ -59,8 +59,8 @@ int run_compare(const CommandLine& cl) {
                               quote(root + "/wcsph") + " --out " + quote(root) + " --labels isph wcsph";
   const int status = std::system(command.c_str());
   if (status != 0) {
-    std::cerr << "isph: error: the comparison script failed (" << command << "); the two runs are complete in "
-              << root << "/isph and " << root << "/wcsph" << std::endl;
+    std::cerr << "isph: error: the comparison script failed (" << command << "); the two runs are complete in " << root
+              << "/isph and " << root << "/wcsph" << std::endl;
     return exit_run_failed;
   }
   return exit_ok;

@@ -11,8 +11,8 @@
 #include "case/case.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
-#include "solvers/simulation.hpp"
 #include "isph/version.hpp"
+#include "solvers/simulation.hpp"
 
 namespace {
 

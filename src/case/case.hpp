@@ -12,10 +12,10 @@ namespace isph {
 struct GeometryBlock {
   enum class Type { fluid_box, wall_box, tank, wall_polyline };
   Type type = Type::fluid_box;
-  std::vector<double> min, max;       ///< corners of the box (for a tank: of its interior); polyline: its bounds
+  std::vector<double> min, max;             ///< corners of the box (for a tank: of its interior); polyline: its bounds
   std::vector<std::vector<double>> points;  ///< wall_polyline (2D): vertices, solid on `side` of the direction
-  std::string side = "right";              ///< wall_polyline: side of the polyline the solid lies on
-  std::vector<double> velocity;       ///< fluid_box: initial velocity
+  std::string side = "right";               ///< wall_polyline: side of the polyline the solid lies on
+  std::vector<double> velocity;             ///< fluid_box: initial velocity
   /// fluid_box: optional sinusoidal free surface, top at max[up] + amplitude cos(2 pi x / wavelength + phase)
   bool has_surface_wave = false;
   double wave_amplitude = 0.0, wave_length = 1.0, wave_phase = 0.0;
@@ -31,7 +31,7 @@ struct Probe {
   std::string name;
   std::vector<double> position;  ///< in the frame of `group` at t = 0 when a group is given
   std::string group;             ///< empty: fixed in space; else the probe moves with this wall group
-  int line = 0;  ///< line in the case file, for messages
+  int line = 0;                  ///< line in the case file, for messages
 };
 
 struct Gauge {
@@ -67,11 +67,11 @@ struct Case {
   struct Time {
     double end = 0.0;
     double output_interval = 0.0;
-    double cfl = 0.25;             ///< C_u in dt <= C_u h / max|u|
-    double viscous_number = 0.125; ///< C_nu in dt <= C_nu h^2 / nu
-    double force_number = 0.25;    ///< C_f in dt <= C_f sqrt(h / max|f|)
-    double dt_max = 0.0;           ///< 0: no cap
-    double dt_min = 1.0e-9;        ///< a time step below this stops the run
+    double cfl = 0.25;              ///< C_u in dt <= C_u h / max|u|
+    double viscous_number = 0.125;  ///< C_nu in dt <= C_nu h^2 / nu
+    double force_number = 0.25;     ///< C_f in dt <= C_f sqrt(h / max|f|)
+    double dt_max = 0.0;            ///< 0: no cap
+    double dt_min = 1.0e-9;         ///< a time step below this stops the run
   } time;
 
   struct FreeSurface {
@@ -88,15 +88,15 @@ struct Case {
   } pressure_solver;
 
   struct Collision {
-    bool enabled = true;  ///< default: on for ISPH; the WCSPH scheme does not use it
+    bool enabled = true;       ///< default: on for ISPH; the WCSPH scheme does not use it
     double distance = 0.8;     ///< pairs closer than this (in dx) that approach each other collide
     double restitution = 0.2;  ///< restitution coefficient of a collision
   } collision;
 
   struct Shifting {
     bool enabled = false;
-    double coefficient = 2.0;   ///< A in D = A h |u| dt
-    double max_shift = 0.1;     ///< cap on a shift per step, in units of dx
+    double coefficient = 2.0;         ///< A in D = A h |u| dt
+    double max_shift = 0.1;           ///< cap on a shift per step, in units of dx
     double tensile_correction = 0.2;  ///< R of Lind et al.'s tensile term (0 disables)
   } shifting;
 

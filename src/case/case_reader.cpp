@@ -2,10 +2,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <string>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <string>
 
 #include "case/case.hpp"
 #include "case/yaml_reader.hpp"
@@ -79,7 +79,8 @@ void read_motion(YamlMapReader& block, const Case& c, GeometryBlock& g) {
     require_positive(r, "wave_height", m.wave_height);
     m.depth = r.require_double("depth");
     require_positive(r, "depth", m.depth);
-    if (m.wave_height > 0.78 * m.depth) r.fail("wave_height", "exceeds the breaking limit 0.78 depth of a solitary wave");
+    if (m.wave_height > 0.78 * m.depth)
+      r.fail("wave_height", "exceeds the breaking limit 0.78 depth of a solitary wave");
   } else {
     m.file = r.require_string("file");
     // A relative path is relative to the case file.
@@ -94,8 +95,7 @@ void read_motion(YamlMapReader& block, const Case& c, GeometryBlock& g) {
     if (m.ramp < 0.0) r.fail("ramp", "must not be negative");
     m.stop = r.get_double("stop", -1.0);
   }
-  if (!(m.gravity > 0.0) && (m.type == "piston" || m.type == "solitary"))
-    r.fail("type", "a wavemaker needs gravity");
+  if (!(m.gravity > 0.0) && (m.type == "piston" || m.type == "solitary")) r.fail("type", "a wavemaker needs gravity");
   r.finish();
 }
 
@@ -207,8 +207,9 @@ void read_probes(YamlMapReader& root, Case& c) {
 
 Case read_root(YAML::Node root_node, std::shared_ptr<YamlSource> source) {
   if (!root_node.IsDefined() || root_node.IsNull())
-    throw InputError(source->file + ": the case file is empty (expected a YAML mapping with at least name, "
-                                    "particle_spacing, time and geometry)");
+    throw InputError(source->file +
+                     ": the case file is empty (expected a YAML mapping with at least name, "
+                     "particle_spacing, time and geometry)");
   if (!root_node.IsMap())
     throw InputError(source->file + ":" + std::to_string(root_node.Mark().line + 1) +
                      ": the case file must be a YAML mapping of keys to values");
@@ -341,8 +342,9 @@ Case read_root(YAML::Node root_node, std::shared_ptr<YamlSource> source) {
     dm.finish();
     for (int d = 0; d < dim; ++d)
       if (c.periodic[d] && !c.domain.given)
-        root.fail("periodic", "axis " + std::to_string(d) + " is periodic, which needs 'domain' (min and max) to "
-                              "give the period");
+        root.fail("periodic", "axis " + std::to_string(d) +
+                                  " is periodic, which needs 'domain' (min and max) to "
+                                  "give the period");
   }
   {
     auto out = root.map("output");

@@ -16,10 +16,14 @@ void emit_vector(YAML::Emitter& e, const std::vector<double>& v) {
 
 const char* block_type_name(GeometryBlock::Type t) {
   switch (t) {
-    case GeometryBlock::Type::fluid_box: return "fluid_box";
-    case GeometryBlock::Type::wall_box: return "wall_box";
-    case GeometryBlock::Type::tank: return "tank";
-    case GeometryBlock::Type::wall_polyline: return "wall_polyline";
+    case GeometryBlock::Type::fluid_box:
+      return "fluid_box";
+    case GeometryBlock::Type::wall_box:
+      return "wall_box";
+    case GeometryBlock::Type::tank:
+      return "tank";
+    case GeometryBlock::Type::wall_polyline:
+      return "wall_polyline";
   }
   return "";
 }

@@ -15,11 +15,16 @@ namespace {
 
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Null: return "an empty value";
-    default: return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Null:
+      return "an empty value";
+    default:
+      return "nothing";
   }
 }
 
@@ -79,8 +84,7 @@ double YamlMapReader::to_double(const std::string& key, const YAML::Node& node) 
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !is_number_like(s))
-    fail(key, "value '" + s + "' is not a number");
+  if (s.empty() || end != s.c_str() + s.size() || !is_number_like(s)) fail(key, "value '" + s + "' is not a number");
   if (errno == ERANGE || !std::isfinite(v)) fail(key, "value '" + s + "' is out of the range of a double");
   return v;
 }
@@ -113,9 +117,8 @@ bool YamlMapReader::get_bool(const std::string& key, bool fallback) {
   const YAML::Node n = child(key);
   if (!n.IsDefined() || n.IsNull()) return fallback;
   const std::string s = scalar(key, n);
-  static const std::map<std::string, bool> words = {{"true", true},   {"false", false}, {"yes", true},
-                                                    {"no", false},    {"on", true},     {"off", false},
-                                                    {"True", true},   {"False", false}};
+  static const std::map<std::string, bool> words = {{"true", true}, {"false", false}, {"yes", true},  {"no", false},
+                                                    {"on", true},   {"off", false},   {"True", true}, {"False", false}};
   const auto it = words.find(s);
   if (it == words.end()) fail(key, "value '" + s + "' is not a boolean (expected true or false)");
   return it->second;
@@ -197,8 +200,8 @@ std::vector<YamlMapReader> YamlMapReader::list_of_maps(const std::string& key) {
     const std::string item_path = key_path(key) + "." + std::to_string(i);
     if (!n[i].IsMap()) {
       const int l = n[i].Mark().line;
-      throw InputError(source_->file + (l >= 0 ? ":" + std::to_string(l + 1) : "") + ": key '" + item_path +
-                       "': got " + describe(n[i]) + ", expected a mapping");
+      throw InputError(source_->file + (l >= 0 ? ":" + std::to_string(l + 1) : "") + ": key '" + item_path + "': got " +
+                       describe(n[i]) + ", expected a mapping");
     }
     items.emplace_back(n[i], item_path, source_);
   }

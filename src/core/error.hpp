@@ -10,9 +10,9 @@ namespace isph {
 /// Exit statuses of the `isph` executable (docs/usage.md).
 enum ExitStatus : int {
   exit_ok = 0,
-  exit_run_failed = 1,    ///< numerical failure: diverged PPE, NaN/Inf, particle left the domain, dt collapse
-  exit_bad_input = 2,     ///< malformed case file or command line
-  exit_io_failed = 3,     ///< output directory not writable, disk full, unreadable frame
+  exit_run_failed = 1,  ///< numerical failure: diverged PPE, NaN/Inf, particle left the domain, dt collapse
+  exit_bad_input = 2,   ///< malformed case file or command line
+  exit_io_failed = 3,   ///< output directory not writable, disk full, unreadable frame
 };
 
 /// A problem in the case file or on the command line. The message names the file:line (or --set), the key,
@@ -49,10 +49,10 @@ class PetscFailure : public std::runtime_error {
 }  // namespace isph
 
 /// Call a PETSc function from C++ code and turn a non-zero error code into a PetscFailure.
-#define ISPH_PETSC(call)                                                                  \
-  do {                                                                                    \
-    PetscErrorCode isph_ierr_ = (call);                                                   \
-    if (isph_ierr_ != 0)                                                                  \
-      throw ::isph::PetscFailure(std::string("PETSc call failed: ") + #call + " (" +     \
-                                 __FILE__ + ":" + std::to_string(__LINE__) + ")");       \
+#define ISPH_PETSC(call)                                                                              \
+  do {                                                                                                \
+    PetscErrorCode isph_ierr_ = (call);                                                               \
+    if (isph_ierr_ != 0)                                                                              \
+      throw ::isph::PetscFailure(std::string("PETSc call failed: ") + #call + " (" + __FILE__ + ":" + \
+                                 std::to_string(__LINE__) + ")");                                     \
   } while (0)

@@ -12,8 +12,9 @@ volatile sig_atomic_t interrupted = 0;
 extern "C" void on_interrupt(int) {
   if (interrupted) _exit(exit_interrupted);  // second signal: leave now (async-signal-safe)
   interrupted = 1;
-  static const char message[] = "\nisph: interrupt received: finishing the step and writing a checkpoint "
-                                "(send it again to quit at once)\n";
+  static const char message[] =
+      "\nisph: interrupt received: finishing the step and writing a checkpoint "
+      "(send it again to quit at once)\n";
   (void)!write(STDERR_FILENO, message, sizeof message - 1);
 }
 

@@ -17,9 +17,7 @@ struct Box {
   Vec<Dim> lo = Vec<Dim>::Zero();
   Vec<Dim> hi = Vec<Dim>::Zero();
 
-  bool contains(const Vec<Dim>& x) const {
-    return (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all();
-  }
+  bool contains(const Vec<Dim>& x) const { return (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all(); }
   /// Strictly inside, with a tolerance `eps` shrinking the box on every side.
   bool contains_strictly(const Vec<Dim>& x, double eps) const {
     return (x.array() > lo.array() + eps).all() && (x.array() < hi.array() - eps).all();

@@ -24,8 +24,8 @@
 namespace isph {
 
 struct FreeSurfaceParameters {
-  double threshold = 1.5;  ///< div(r) below this: surface
-  bool scan = true;        ///< run the umbrella scan on candidates
+  double threshold = 1.5;              ///< div(r) below this: surface
+  bool scan = true;                    ///< run the umbrella scan on candidates
   double candidate_eigenvalue = 0.75;  ///< lambda_min(M_i) below this makes a particle a scan candidate
 };
 

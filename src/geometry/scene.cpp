@@ -97,8 +97,8 @@ void for_each_block_point(const Case& c, const GeometryBlock& g, F&& f) {
       // Layers of wall particles along the wall normal: on each segment, n = round(L/dx) particles evenly spaced
       // along it, repeated at depths (m + 1/2) dx into the solid. At a concave vertex the layers of two segments
       // overlap; a point closer than dx/2 to one already placed on an earlier segment is skipped. The earlier points
-      // are found through a hash grid of cells of size dx/2 (a clash, closer than one cell, lies in the 3 x 3 cells around the point), so
-      // placing a polyline costs O(n) in its particles, not O(n^2).
+      // are found through a hash grid of cells of size dx/2 (a clash, closer than one cell, lies in the 3 x 3 cells
+      // around the point), so placing a polyline costs O(n) in its particles, not O(n^2).
       const int layers = tank_layers(c, g);
       const double cell = 0.5 * dx;
       std::unordered_map<std::int64_t, std::vector<Vec<2>>> earlier;  // points of the finished segments, by cell
@@ -109,8 +109,8 @@ void for_each_block_point(const Case& c, const GeometryBlock& g, F&& f) {
         segment_points.clear();
         for (int m = 0; m < layers; ++m)
           for (long long k = 0; k < n; ++k) {
-            const Vec<2> x = s.a + ((static_cast<double>(k) + 0.5) * s.length / n) * s.tangent +
-                             ((m + 0.5) * dx) * s.solid_normal;
+            const Vec<2> x =
+                s.a + ((static_cast<double>(k) + 0.5) * s.length / n) * s.tangent + ((m + 0.5) * dx) * s.solid_normal;
             const auto ix = static_cast<std::int64_t>(std::floor(x[0] / cell));
             const auto iy = static_cast<std::int64_t>(std::floor(x[1] / cell));
             bool clash = false;
@@ -233,9 +233,8 @@ Scene<Dim> build_scene(const Case& c) {
     std::ostringstream msg;
     msg.precision(3);
     msg << (c.particle_spacing_at.empty() ? c.source : c.particle_spacing_at) << ": key 'particle_spacing': value "
-        << dx << " gives about " << n_estimate
-        << " particles, needing about " << bytes / 1e9 << " GB, more than the " << 0.8 * available / 1e9
-        << " GB this machine can spare (or more than 2^31 particles): use a larger spacing";
+        << dx << " gives about " << n_estimate << " particles, needing about " << bytes / 1e9 << " GB, more than the "
+        << 0.8 * available / 1e9 << " GB this machine can spare (or more than 2^31 particles): use a larger spacing";
     throw InputError(msg.str());
   }
 
@@ -336,7 +335,8 @@ Scene<Dim> build_scene(const Case& c) {
     }
     for (std::size_t i = 0; i < p.size(); ++i)
       if (!scene.domain.contains(p.position[i]))
-        throw InputError(at(c, c.geometry[block_of_particle[i]]) + ": block reaches outside the domain box (key "
+        throw InputError(at(c, c.geometry[block_of_particle[i]]) +
+                         ": block reaches outside the domain box (key "
                          "'domain')");
   } else {
     const Vec<Dim> margin = (0.1 * bounds.extent()).array() + 2.0 * c.h();
@@ -394,8 +394,9 @@ Scene<Dim> build_scene(const Case& c) {
     for (int d = 0; d < Dim; ++d) x[d] = probe.position[d];
     if (!scene.domain.contains(x)) {
       std::ostringstream msg;
-      msg << c.source << ":" << probe.line << ": probe '" << probe.name << "' at (" << x.transpose() << ") is outside the domain ("
-          << scene.domain.lo.transpose() << ") - (" << scene.domain.hi.transpose() << ")";
+      msg << c.source << ":" << probe.line << ": probe '" << probe.name << "' at (" << x.transpose()
+          << ") is outside the domain (" << scene.domain.lo.transpose() << ") - (" << scene.domain.hi.transpose()
+          << ")";
       throw InputError(msg.str());
     }
   }
@@ -404,9 +405,9 @@ Scene<Dim> build_scene(const Case& c) {
                         (Dim == 2 || (gauge.y >= scene.domain.lo[1] && gauge.y <= scene.domain.hi[1]));
     if (!inside) {
       std::ostringstream msg;
-      msg << c.source << ":" << gauge.line << ": gauge '" << gauge.name << "' at x = " << gauge.x << (Dim == 3 ? ", y = " : "")
-          << (Dim == 3 ? std::to_string(gauge.y) : "") << " is outside the domain (" << scene.domain.lo.transpose()
-          << ") - (" << scene.domain.hi.transpose() << ")";
+      msg << c.source << ":" << gauge.line << ": gauge '" << gauge.name << "' at x = " << gauge.x
+          << (Dim == 3 ? ", y = " : "") << (Dim == 3 ? std::to_string(gauge.y) : "") << " is outside the domain ("
+          << scene.domain.lo.transpose() << ") - (" << scene.domain.hi.transpose() << ")";
       throw InputError(msg.str());
     }
   }

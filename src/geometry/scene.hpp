@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "case/case.hpp"
 #include <memory>
+#include "case/case.hpp"
 
 #include "core/vec.hpp"
 #include "motion/prescribed_motion.hpp"

@@ -145,8 +145,8 @@ FrameData<Dim> read_open_frame(hid_t file, const std::string& name) {
     if (!x.allFinite() || !u.allFinite() || !std::isfinite(pressure[i]) || !std::isfinite(density[i]) ||
         !(density[i] > 0.0))
       f.fail("particle id " + std::to_string(id[i]) + " has a non-finite position, velocity, pressure or density");
-    if (kind[i] < 0 || kind[i] > 2) f.fail("particle id " + std::to_string(id[i]) + " has unknown kind " +
-                                           std::to_string(kind[i]));
+    if (kind[i] < 0 || kind[i] > 2)
+      f.fail("particle id " + std::to_string(id[i]) + " has unknown kind " + std::to_string(kind[i]));
     if (!seen.insert(id[i]).second) f.fail("particle id " + std::to_string(id[i]) + " appears twice");
     const double m = out.restartable ? mass[i] : 0.0;
     if (out.restartable && !(m > 0.0 && std::isfinite(m)))

@@ -90,8 +90,8 @@ void write_attribute(hid_t file, const char* name, hid_t type, T value, const st
 }  // namespace
 
 template <int Dim>
-FrameInfo write_frame(const std::string& dir, const std::string& name, const Particles<Dim>& p,
-                      const RunState& state, const Communicator& comm) {
+FrameInfo write_frame(const std::string& dir, const std::string& name, const Particles<Dim>& p, const RunState& state,
+                      const Communicator& comm) {
   const double time = state.time;
   const std::int64_t step = state.step;
   const std::string final_path = dir + "/" + name;

@@ -6,8 +6,9 @@
 //   root attributes: time (float64), step (int64), dimension (int32)
 //
 // and, as documented extensions that make a frame a restart point: /group (N, int32: wall group, -1 fluid),
-// /mass (N, float64), /reference_position (N x dim: a wall particle's position at t = 0), and root attributes next_frame (int64), next_output and next_probe (float64), checkpoint
-// (int32: 1 for a checkpoint written on an interrupt).
+// /mass (N, float64), /reference_position (N x dim: a wall particle's position at t = 0), and root attributes
+// next_frame (int64), next_output and next_probe (float64), checkpoint (int32: 1 for a checkpoint written on an
+// interrupt).
 //
 // Rows are the owned particles of all processes, rank by rank (`id` gives a stable order). The file is written
 // collectively with parallel HDF5 under a temporary name, flushed to disk (fsync) and renamed, so a frame is

@@ -7,8 +7,11 @@
 namespace isph {
 
 ProgressLine::ProgressLine(double end_time, bool enabled)
-    : end_(end_time), enabled_(enabled), tty_(enabled && ::isatty(STDERR_FILENO)),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : end_(end_time),
+      enabled_(enabled),
+      tty_(enabled && ::isatty(STDERR_FILENO)),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void ProgressLine::update(double t, std::int64_t step, double dt, std::int64_t ksp_iterations, bool force) {
   if (!enabled_) return;

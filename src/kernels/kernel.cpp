@@ -14,9 +14,12 @@ KernelType parse_kernel_type(const std::string& name) {
 
 std::string kernel_type_name(KernelType type) {
   switch (type) {
-    case KernelType::wendland_c2: return "wendland_c2";
-    case KernelType::cubic_spline: return "cubic_spline";
-    case KernelType::quintic_spline: return "quintic_spline";
+    case KernelType::wendland_c2:
+      return "wendland_c2";
+    case KernelType::cubic_spline:
+      return "cubic_spline";
+    case KernelType::quintic_spline:
+      return "quintic_spline";
   }
   return "unknown";
 }
@@ -27,10 +30,13 @@ namespace {
 double normalisation(KernelType type, int dim) {
   const double pi = M_PI;
   switch (type) {
-    case KernelType::wendland_c2: return dim == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
-    case KernelType::cubic_spline: return dim == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
+    case KernelType::wendland_c2:
+      return dim == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
+    case KernelType::cubic_spline:
+      return dim == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
     // Morris et al. (1997) give 3/(359 pi) in 3D; the integral of the polynomial over R^3 is 120 pi exactly.
-    case KernelType::quintic_spline: return dim == 2 ? 7.0 / (478.0 * pi) : 1.0 / (120.0 * pi);
+    case KernelType::quintic_spline:
+      return dim == 2 ? 7.0 / (478.0 * pi) : 1.0 / (120.0 * pi);
   }
   return 0.0;
 }
@@ -42,7 +48,11 @@ inline double pow5(double x) { return pow4(x) * x; }
 
 template <int Dim>
 Kernel<Dim>::Kernel(KernelType type, double h)
-    : type_(type), h_(h), inv_h_(1.0 / h), support_q_(support_in_h(type)), support_radius_(support_q_ * h),
+    : type_(type),
+      h_(h),
+      inv_h_(1.0 / h),
+      support_q_(support_in_h(type)),
+      support_radius_(support_q_ * h),
       norm_(normalisation(type, Dim) / std::pow(h, Dim)) {
   if (!(h > 0.0)) throw std::invalid_argument("kernel smoothing length must be positive");
 }

@@ -111,8 +111,13 @@ class SinusoidalMotion : public PrescribedMotion<Dim> {
  public:
   SinusoidalMotion(const Vec<Dim>& amplitude, double angle, const Vec<Dim>& centre, double period, double phase,
                    Envelope envelope, std::string description)
-      : a_(amplitude), angle_(angle), centre_(centre), omega_(2.0 * M_PI / period), phase_(phase),
-        envelope_(envelope), description_(std::move(description)) {}
+      : a_(amplitude),
+        angle_(angle),
+        centre_(centre),
+        omega_(2.0 * M_PI / period),
+        phase_(phase),
+        envelope_(envelope),
+        description_(std::move(description)) {}
 
   RigidState<Dim> at(double t) const override {
     double e, de, dde;
@@ -282,8 +287,8 @@ std::unique_ptr<PrescribedMotion<Dim>> make_motion(const MotionSpec& spec, const
     Vec<Dim> amplitude = Vec<Dim>::Zero();
     amplitude[0] = 0.5 * stroke;
     std::ostringstream d;
-    d << "piston wavemaker (Biesel), H = " << spec.wave_height << " m, T = " << spec.period << " s, h = "
-      << spec.depth << " m: k = " << k << " 1/m, wavelength " << 2.0 * M_PI / k << " m, stroke " << stroke << " m";
+    d << "piston wavemaker (Biesel), H = " << spec.wave_height << " m, T = " << spec.period << " s, h = " << spec.depth
+      << " m: k = " << k << " 1/m, wavelength " << 2.0 * M_PI / k << " m, stroke " << stroke << " m";
     return std::make_unique<SinusoidalMotion<Dim>>(amplitude, 0.0, Vec<Dim>::Zero(), spec.period, 0.0, envelope,
                                                    d.str());
   }

@@ -44,19 +44,19 @@ struct RigidState {
 
 /// Parameters of a motion as read from the case file.
 struct MotionSpec {
-  std::string type = "none";  ///< none, constant, sinusoidal, piston, solitary, time_series
-  std::vector<double> velocity;      ///< constant
-  std::vector<double> amplitude;     ///< sinusoidal: displacement amplitude vector
-  double angle_amplitude = 0.0;      ///< sinusoidal: rotation amplitude (rad), 2D
-  std::vector<double> centre;        ///< rotation centre
-  double period = 1.0;               ///< sinusoidal, piston
-  double phase = 0.0;                ///< sinusoidal
-  double ramp = 0.0;                 ///< sinusoidal, piston: ramp-up time (s)
-  double stop = -1.0;                ///< sinusoidal, piston: the motion stops (smoothly over one period) after this
-  double wave_height = 0.0;          ///< piston, solitary
-  double depth = 0.0;                ///< piston, solitary
-  double gravity = 9.81;             ///< |g|, for the dispersion relation and the solitary wave speed
-  std::string file;                  ///< time_series CSV
+  std::string type = "none";      ///< none, constant, sinusoidal, piston, solitary, time_series
+  std::vector<double> velocity;   ///< constant
+  std::vector<double> amplitude;  ///< sinusoidal: displacement amplitude vector
+  double angle_amplitude = 0.0;   ///< sinusoidal: rotation amplitude (rad), 2D
+  std::vector<double> centre;     ///< rotation centre
+  double period = 1.0;            ///< sinusoidal, piston
+  double phase = 0.0;             ///< sinusoidal
+  double ramp = 0.0;              ///< sinusoidal, piston: ramp-up time (s)
+  double stop = -1.0;             ///< sinusoidal, piston: the motion stops (smoothly over one period) after this
+  double wave_height = 0.0;       ///< piston, solitary
+  double depth = 0.0;             ///< piston, solitary
+  double gravity = 9.81;          ///< |g|, for the dispersion relation and the solitary wave speed
+  std::string file;               ///< time_series CSV
   int line = 0;
 };
 

@@ -5,8 +5,7 @@
 namespace isph {
 
 template <int Dim>
-void Halo<Dim>::build(Particles<Dim>& p, const Box<Dim>& domain, const std::array<bool, Dim>& periodic,
-                      double radius) {
+void Halo<Dim>::build(Particles<Dim>& p, const Box<Dim>& domain, const std::array<bool, Dim>& periodic, double radius) {
   p.remove_ghosts();
   source_.clear();
   const std::size_t n_owned = p.n_owned();

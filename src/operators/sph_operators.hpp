@@ -21,10 +21,10 @@ namespace isph {
 /// Geometry of one particle pair, computed once and used by every operator in a loop.
 template <int Dim>
 struct PairGeometry {
-  Vec<Dim> r_ij;   ///< r_i - r_j
-  double r;        ///< |r_ij|
-  Vec<Dim> grad;   ///< grad_i W_ij
-  double w;        ///< W_ij
+  Vec<Dim> r_ij;  ///< r_i - r_j
+  double r;       ///< |r_ij|
+  Vec<Dim> grad;  ///< grad_i W_ij
+  double w;       ///< W_ij
 
   PairGeometry(const Kernel<Dim>& kernel, const Vec<Dim>& xi, const Vec<Dim>& xj) : r_ij(xi - xj) {
     r = r_ij.norm();

@@ -53,13 +53,13 @@ class ParticleSystem {
   Halo<Dim> halo;
   Communicator comm;
 
-  double dx;              ///< initial particle spacing
-  double rho0;            ///< reference density
-  double nu;              ///< kinematic viscosity
-  Vec<Dim> gravity;       ///< gravitational acceleration (balanced by hydrostatic pressure at walls)
-  Vec<Dim> body_force;    ///< additional body force per unit mass (e.g. a channel-flow drive)
-  double fluid_height;    ///< initial vertical extent of the fluid
-  double fluid_top;       ///< initial height of the fluid surface
+  double dx;            ///< initial particle spacing
+  double rho0;          ///< reference density
+  double nu;            ///< kinematic viscosity
+  Vec<Dim> gravity;     ///< gravitational acceleration (balanced by hydrostatic pressure at walls)
+  Vec<Dim> body_force;  ///< additional body force per unit mass (e.g. a channel-flow drive)
+  double fluid_height;  ///< initial vertical extent of the fluid
+  double fluid_top;     ///< initial height of the fluid surface
   int reorder_interval;
   std::int64_t reorder_count = 0;  ///< reorders so far: the PPE row order changes with each
 

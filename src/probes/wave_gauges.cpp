@@ -46,8 +46,7 @@ std::vector<double> WaveGauges<Dim>::sample(const ParticleSystem<Dim>& s, double
       });
     }
     s.comm.sum_in_place(sums);
-    for (std::size_t k = 0; k < n_samples; ++k)
-      colour[k] = sums[2 * k] / std::max(1.0 - sums[2 * k + 1], 0.05);
+    for (std::size_t k = 0; k < n_samples; ++k) colour[k] = sums[2 * k] / std::max(1.0 - sums[2 * k + 1], 0.05);
     for (std::size_t k = 1; k < n_samples; ++k) {
       if (colour[k] >= 0.5 && colour[k - 1] < 0.5) {
         const double z_k = hi - step * static_cast<double>(k);
