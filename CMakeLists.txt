@@ -69,7 +69,7 @@ find_package(OpenMP QUIET COMPONENTS CXX)
 
 # ---------------------------------------------------------------------------------------------------------------
 # The library: src/ (particles, kernels, neighbours, geometry, boundaries, free surface, I/O) and solvers/
-# (time-integration schemes and the PETSc pressure solver).
+# (time-integration schemes, the PETSc pressure solver and the run driver); the executable: app/.
 # ---------------------------------------------------------------------------------------------------------------
 add_compile_options(-Wall -Wextra)
 
@@ -85,8 +85,9 @@ endif()
 
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/isph/version.hpp @ONLY)
 
+# Layers, bottom to top: src/ (the library) <- solvers/ (schemes, pressure solver, the run driver) <- app/ (the
+# command line). Nothing includes from a layer above it (the ctest `layering` checks).
 file(GLOB ISPH_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp ${CMAKE_SOURCE_DIR}/solvers/*.cpp)
-list(FILTER ISPH_SRC EXCLUDE REGEX ".*/src/app/.*")
 add_library(isph_lib STATIC ${ISPH_SRC})
 target_include_directories(isph_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
                                            ${CMAKE_BINARY_DIR}/generated)
@@ -96,10 +97,9 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(isph_lib PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-file(GLOB ISPH_APP_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+file(GLOB ISPH_APP_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(isph ${ISPH_APP_SRC})
 target_link_libraries(isph PRIVATE isph_lib)
-target_include_directories(isph PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(isph PRIVATE ISPH_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
 
 # ---------------------------------------------------------------------------------------------------------------

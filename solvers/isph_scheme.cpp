@@ -95,8 +95,8 @@ void IsphScheme<Dim>::predict(double t, double dt) {
     }
     Vec<Dim> viscous = Vec<Dim>::Zero();
     if (s_.nu > 0.0) {
-      for (auto k = s_.neighbours.begin(i); k < s_.neighbours.end(i); ++k) {
-        const std::int32_t j = s_.neighbours.index[k];
+      for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
+        const std::int32_t j = s_.neighbours().index[k];
         const PairGeometry<Dim> pair(s_.kernel, p.position[i], p.position[j]);
         // Morris et al. (1997), book eq. (1-7) with uniform nu and rho.
         viscous += (2.0 * s_.nu * s_.volume(j) * pair.laplacian_factor(eta2)) * (u_visc_[i] - u_visc_[j]);
@@ -104,7 +104,7 @@ void IsphScheme<Dim>::predict(double t, double dt) {
     }
     u_star_[i] = p.velocity[i] + dt * (viscous + force);
   }
-  s_.halo.update(u_star_, s_.n_owned());
+  s_.halo().update(u_star_, s_.n_owned());
   compute_wall_gradient();
 }
 
@@ -118,8 +118,8 @@ void IsphScheme<Dim>::compute_wall_gradient() {
     if (!is_fluid(p.kind[i])) continue;
     double weight = 0.0;
     Vec<Dim> acceleration = Vec<Dim>::Zero();
-    for (auto k = s_.neighbours.begin(i); k < s_.neighbours.end(i); ++k) {
-      const std::int32_t j = s_.neighbours.index[k];
+    for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
+      const std::int32_t j = s_.neighbours().index[k];
       if (!is_wall(p.kind[j])) continue;
       const double w = s_.kernel.value((p.position[i] - p.position[j]).norm());
       weight += w;
@@ -142,7 +142,7 @@ PpeSolveResult IsphScheme<Dim>::solve_ppe() {
   for (PetscInt r = 0; r < ppe_.n_local; ++r) p_rows_[r] = p.pressure[ppe_.particle[r]];
   const PpeSolveResult result = solver_.solve(ppe_, p_rows_);
   for (PetscInt r = 0; r < ppe_.n_local; ++r) p.pressure[ppe_.particle[r]] = p_rows_[r];
-  s_.halo.update(p.pressure, s_.n_owned());
+  s_.halo().update(p.pressure, s_.n_owned());
   return result;
 }
 
@@ -157,8 +157,8 @@ void IsphScheme<Dim>::correct(double dt) {
     // pressure p_i + Gw_i . (r_j - r_i), the same the PPE used.
     Vec<Dim> sum = Vec<Dim>::Zero();
     const Vec<Dim> xi = p.position[i];
-    for (auto k = s_.neighbours.begin(i); k < s_.neighbours.end(i); ++k) {
-      const std::int32_t j = s_.neighbours.index[k];
+    for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
+      const std::int32_t j = s_.neighbours().index[k];
       const PairGeometry<Dim> pair(s_.kernel, xi, p.position[j]);
       const double dp = is_wall(p.kind[j]) ? wall_gradient_[i].dot(p.position[j] - xi) : p.pressure[j] - p.pressure[i];
       sum += s_.volume(j) * dp * pair.grad;

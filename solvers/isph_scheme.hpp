@@ -18,11 +18,11 @@
 #include "case/case.hpp"
 #include "collision/particle_collision.hpp"
 #include "free_surface/free_surface.hpp"
-#include "particles/particle_system.hpp"
 #include "solvers/ppe_assembly.hpp"
 #include "solvers/pressure_solver.hpp"
 #include "solvers/scheme.hpp"
 #include "solvers/stage_log.hpp"
+#include "system/particle_system.hpp"
 
 namespace isph {
 

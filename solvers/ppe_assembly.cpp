@@ -14,18 +14,18 @@ void number_ppe_rows(const ParticleSystem<Dim>& s, PpeSystem& sys) {
   sys.n_local = static_cast<PetscInt>(sys.particle.size());
   sys.row_start = static_cast<PetscInt>(s.comm.exclusive_scan(sys.n_local));
   sys.n_global = static_cast<PetscInt>(s.comm.sum(static_cast<std::int64_t>(sys.n_local)));
-  sys.ordering = s.reorder_count;
+  sys.ordering = s.reorder_count();
   sys.row_of.assign(n, -1);
   for (PetscInt r = 0; r < sys.n_local; ++r) sys.row_of[sys.particle[r]] = sys.row_start + r;
   // A ghost's unknown is its source's row.
-  s.halo.update(sys.row_of, n);
+  s.halo().update(sys.row_of, n);
 }
 
 template <int Dim>
 void assemble_ppe(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_star,
                   const std::vector<Vec<Dim>>& wall_gradient, double dt, PpeSystem& sys) {
   const auto& p = s.particles;
-  const auto& nb = s.neighbours;
+  const auto& nb = s.neighbours();
   const PetscInt n_rows = sys.n_local;
   const double eta2 = laplacian_eta2(s.kernel.h());
   const double rho0 = s.rho0;

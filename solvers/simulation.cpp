@@ -25,13 +25,13 @@
 #include "io/run_state.hpp"
 #include "io/xdmf_writer.hpp"
 #include "isph/version.hpp"
-#include "particles/particle_system.hpp"
 #include "probes/pressure_probes.hpp"
 #include "probes/wall_forces.hpp"
 #include "probes/wave_gauges.hpp"
 #include "solvers/isph_scheme.hpp"
 #include "solvers/stage_log.hpp"
 #include "solvers/wcsph_scheme.hpp"
+#include "system/particle_system.hpp"
 
 namespace isph {
 

@@ -71,7 +71,7 @@ void WcsphScheme<Dim>::start() {
     p.density[i] = density_of(s_.rho0 * g * depth);
     p.pressure[i] = pressure_of(p.density[i]);
   }
-  s_.halo.update(p.density, s_.n_owned());
+  s_.halo().update(p.density, s_.n_owned());
 }
 
 template <int Dim>
@@ -93,13 +93,13 @@ void WcsphScheme<Dim>::update_pressure(double t) {
   auto& p = s_.particles;
   for (std::size_t i = 0; i < s_.n_owned(); ++i)
     if (is_fluid(p.kind[i])) p.pressure[i] = pressure_of(p.density[i]);
-  s_.halo.update(p.pressure, s_.n_owned());
+  s_.halo().update(p.pressure, s_.n_owned());
   // Adami et al. (2012): wall pressure from the fluid, wall density from the equation of state.
   wall_motion(s_, t, motion_);
   extrapolate_wall_pressure(s_, motion_);
   for (std::size_t i = 0; i < s_.n_owned(); ++i)
     if (is_wall(p.kind[i])) p.density[i] = density_of(p.pressure[i]);
-  s_.halo.update(p.density, s_.n_owned());
+  s_.halo().update(p.density, s_.n_owned());
 }
 
 template <int Dim>
@@ -121,8 +121,8 @@ void WcsphScheme<Dim>::rates(std::vector<double>& drho, std::vector<Vec<Dim>>& d
     const double rho_i = p.density[i], p_i = p.pressure[i];
     double d_rho = 0.0;
     Vec<Dim> acc = Vec<Dim>::Zero();
-    for (auto k = s_.neighbours.begin(i); k < s_.neighbours.end(i); ++k) {
-      const std::int32_t j = s_.neighbours.index[k];
+    for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
+      const std::int32_t j = s_.neighbours().index[k];
       const PairGeometry<Dim> pair(s_.kernel, p.position[i], p.position[j]);
       const double rho_j = p.density[j], m_j = p.mass[j];
       const bool wall = is_wall(p.kind[j]);
@@ -174,8 +174,8 @@ StepReport WcsphScheme<Dim>::step(double t, double dt, std::int64_t /*step_index
     }
     WallMotion<Dim> half;
     wall_motion(s_, t + 0.5 * dt, half, /*move=*/true);
-    s_.halo.update(p.density, n);
-    s_.halo.update(p.velocity, n);
+    s_.halo().update(p.density, n);
+    s_.halo().update(p.velocity, n);
     update_pressure(t + 0.5 * dt);
   }
   {

@@ -22,9 +22,9 @@
 #include "boundary/wall_boundary.hpp"
 #include "case/case.hpp"
 #include "free_surface/free_surface.hpp"
-#include "particles/particle_system.hpp"
 #include "solvers/scheme.hpp"
 #include "solvers/stage_log.hpp"
+#include "system/particle_system.hpp"
 
 namespace isph {
 

@@ -85,6 +85,12 @@ if(ISPH_CLANG_FORMAT)
   set_tests_properties(format_check PROPERTIES LABELS style TIMEOUT 120)
 endif()
 
+# The include graph follows the layers src/ <- solvers/ <- app/, and no two directories include each other
+# (tools/check_layers).
+find_program(ISPH_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME layering COMMAND ${ISPH_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layers)
+set_tests_properties(layering PROPERTIES LABELS style TIMEOUT 60)
+
 # Test directories with their own CMakeLists.txt (e.g. cli/, integration/) are added here with add_subdirectory();
 # they may define their own registration helpers and labels.
 add_subdirectory(cli)

@@ -15,7 +15,7 @@
 #include "case/case.hpp"
 #include "free_surface/free_surface.hpp"
 #include "geometry/scene.hpp"
-#include "particles/particle_system.hpp"
+#include "system/particle_system.hpp"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include "geometry/scene.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "neighbours/neighbour_list.hpp"
-#include "particles/particle_system.hpp"
+#include "system/particle_system.hpp"
 
 namespace {
 
@@ -129,10 +129,10 @@ void check_periodic_neighbours(isph::ParticleSystem<Dim>& s) {
       }
 
   // Each ghost is its source shifted by whole periods along periodic axes only, with the source's id.
-  REQUIRE(s.halo.n_ghost() == p.n_ghost());
+  REQUIRE(s.halo().n_ghost() == p.n_ghost());
   REQUIRE(p.n_ghost() > 0);
   for (std::size_t g = n; g < p.size(); ++g) {
-    const std::int32_t src = s.halo.source()[g - n];
+    const std::int32_t src = s.halo().source()[g - n];
     REQUIRE(src >= 0);
     REQUIRE(static_cast<std::size_t>(src) < n);
     CHECK(p.id[g] == p.id[src]);
@@ -159,9 +159,9 @@ void check_periodic_neighbours(isph::ParticleSystem<Dim>& s) {
         if (s.periodic[d]) r[d] -= period[d] * std::round(r[d] / period[d]);
       if (j != i && r.norm() < radius) expected.emplace_back(p.id[j], r.norm());
     }
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-      const std::int32_t j = s.neighbours.index[k];
-      const std::size_t src = static_cast<std::size_t>(j) < n ? j : s.halo.source()[j - n];
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+      const std::int32_t j = s.neighbours().index[k];
+      const std::size_t src = static_cast<std::size_t>(j) < n ? j : s.halo().source()[j - n];
       found.emplace_back(p.id[src], (p.position[i] - p.position[j]).norm());
       across_faces += static_cast<std::size_t>(j) >= n;
     }
@@ -257,10 +257,10 @@ geometry:
     if (p.position[i][0] < 0.015 && std::abs(p.position[i][1] - 0.15) < 0.015) left = i;
   REQUIRE(p.position[left][0] < 0.015);
   int images = 0;
-  for (auto k = s.neighbours.begin(left); k < s.neighbours.end(left); ++k) {
-    const std::size_t j = s.neighbours.index[k];
+  for (auto k = s.neighbours().begin(left); k < s.neighbours().end(left); ++k) {
+    const std::size_t j = s.neighbours().index[k];
     if (j < s.n_owned()) continue;
-    const std::size_t src = s.halo.source()[j - s.n_owned()];
+    const std::size_t src = s.halo().source()[j - s.n_owned()];
     CHECK(p.position[src][0] > 1.0 - s.kernel.support_radius());
     CHECK(p.position[j][0] == Approx(p.position[src][0] - 1.0).margin(1e-14));
     CHECK(p.position[j][1] == p.position[src][1]);
@@ -297,10 +297,10 @@ geometry:
   bool corner_image = false;
   for (std::size_t i = 0; i < s.n_owned(); ++i) {
     if (!(p.position[i][0] < 0.03 && p.position[i][1] < 0.03)) continue;
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-      const std::size_t j = s.neighbours.index[k];
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+      const std::size_t j = s.neighbours().index[k];
       if (j < s.n_owned()) continue;
-      const Vec<3> shift = p.position[j] - p.position[s.halo.source()[j - s.n_owned()]];
+      const Vec<3> shift = p.position[j] - p.position[s.halo().source()[j - s.n_owned()]];
       corner_image |= std::abs(shift[0] + 0.4) < 1e-12 && std::abs(shift[1] + 0.44) < 1e-12;
     }
   }

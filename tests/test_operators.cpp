@@ -17,7 +17,7 @@
 #include "case/case.hpp"
 #include "geometry/scene.hpp"
 #include "operators/sph_operators.hpp"
-#include "particles/particle_system.hpp"
+#include "system/particle_system.hpp"
 
 namespace {
 
@@ -90,8 +90,8 @@ std::vector<Vec<Dim>> sample_vector(const ParticleSystem<Dim>& s, const std::fun
 template <int Dim>
 Mat<Dim> moment_matrix(const ParticleSystem<Dim>& s, std::size_t i) {
   Mat<Dim> m = Mat<Dim>::Zero();
-  for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-    const std::int32_t j = s.neighbours.index[k];
+  for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+    const std::int32_t j = s.neighbours().index[k];
     const PairGeometry<Dim> pair(s.kernel, s.particles.position[i], s.particles.position[j]);
     m -= s.volume(j) * pair.grad * pair.r_ij.transpose();
   }
@@ -102,8 +102,8 @@ Mat<Dim> moment_matrix(const ParticleSystem<Dim>& s, std::size_t i) {
 template <int Dim>
 Vec<Dim> gradient(const ParticleSystem<Dim>& s, const std::vector<double>& f, std::size_t i, bool corrected) {
   Vec<Dim> g = Vec<Dim>::Zero();
-  for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-    const std::int32_t j = s.neighbours.index[k];
+  for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+    const std::int32_t j = s.neighbours().index[k];
     const PairGeometry<Dim> pair(s.kernel, s.particles.position[i], s.particles.position[j]);
     g += s.volume(j) * (f[j] - f[i]) * pair.grad;
   }
@@ -115,8 +115,8 @@ template <int Dim>
 double laplacian(const ParticleSystem<Dim>& s, const std::vector<double>& f, std::size_t i) {
   const double eta2 = isph::laplacian_eta2(s.kernel.h());
   double lap = 0.0;
-  for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-    const std::int32_t j = s.neighbours.index[k];
+  for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+    const std::int32_t j = s.neighbours().index[k];
     const PairGeometry<Dim> pair(s.kernel, s.particles.position[i], s.particles.position[j]);
     lap += 2.0 * s.volume(j) * (f[i] - f[j]) * pair.laplacian_factor(eta2);
   }
@@ -129,8 +129,8 @@ template <int Dim>
 double divergence(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u, std::size_t i, bool corrected) {
   const Mat<Dim> l = corrected ? isph::gradient_correction<Dim>(moment_matrix(s, i)) : Mat<Dim>::Identity();
   double div = 0.0;
-  for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-    const std::int32_t j = s.neighbours.index[k];
+  for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+    const std::int32_t j = s.neighbours().index[k];
     const PairGeometry<Dim> pair(s.kernel, s.particles.position[i], s.particles.position[j]);
     div += s.volume(j) * (u[j] - u[i]).dot(l * pair.grad);
   }

@@ -18,9 +18,9 @@
 #include "free_surface/free_surface.hpp"
 #include "geometry/scene.hpp"
 #include "operators/sph_operators.hpp"
-#include "particles/particle_system.hpp"
 #include "solvers/ppe_assembly.hpp"
 #include "solvers/pressure_solver.hpp"
+#include "system/particle_system.hpp"
 
 namespace {
 
@@ -151,8 +151,8 @@ void check_matrix_structure(const char* text) {
     }
     max_interior_diagonal = std::max(max_interior_diagonal, diagonal);
     bool touches_surface = false;
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k)
-      touches_surface |= is_surface(s, s.neighbours.index[k]);
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k)
+      touches_surface |= is_surface(s, s.neighbours().index[k]);
     double row_sum = 0.0, off_diagonal = 0.0;
     for (PetscInt k = sys.row_ptr[r]; k < sys.row_ptr[r + 1]; ++k) {
       row_sum += sys.val[k];
@@ -199,20 +199,20 @@ void check_matrix_structure(const char* text) {
   // minimum that draws the fluid back.
   const auto u_star = make_u_star(s, true);
   std::int64_t full_support = 0;
-  for (std::size_t i = 0; i < s.n_owned(); ++i) full_support = std::max(full_support, s.neighbours.count(i));
+  for (std::size_t i = 0; i < s.n_owned(); ++i) full_support = std::max(full_support, s.neighbours().count(i));
   int deep = 0;
   for (PetscInt r = 0; r < sys.n_local; ++r) {
     const std::int32_t i = sys.particle[r];
-    bool clear = s.neighbours.count(i) == full_support && !is_surface(s, i);
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-      const std::int32_t j = s.neighbours.index[k];
+    bool clear = s.neighbours().count(i) == full_support && !is_surface(s, i);
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+      const std::int32_t j = s.neighbours().index[k];
       clear &= isph::is_fluid(p.kind[j]) && !is_surface(s, j);
     }
     if (!clear) continue;
     ++deep;
     double div = 0.0;
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-      const std::int32_t j = s.neighbours.index[k];
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+      const std::int32_t j = s.neighbours().index[k];
       const isph::PairGeometry<Dim> pair(s.kernel, p.position[i], p.position[j]);
       div += s.volume(j) * (u_star[j] - u_star[i]).dot(pair.grad);
     }

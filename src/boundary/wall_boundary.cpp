@@ -19,8 +19,8 @@ void wall_motion(ParticleSystem<Dim>& s, double t, WallMotion<Dim>& motion, bool
       p.velocity[i] = motion.velocity[i];
     }
   }
-  s.halo.update(motion.velocity, n);
-  s.halo.update(motion.acceleration, n);
+  s.halo().update(motion.velocity, n);
+  s.halo().update(motion.acceleration, n);
 }
 
 template <int Dim>
@@ -34,8 +34,8 @@ void extrapolate_wall_velocity(const ParticleSystem<Dim>& s, const WallMotion<Di
     if (!is_wall(p.kind[w])) continue;
     double sum_w = 0.0;
     Vec<Dim> sum_u = Vec<Dim>::Zero();
-    for (auto k = s.neighbours.begin(w); k < s.neighbours.end(w); ++k) {
-      const std::int32_t f = s.neighbours.index[k];
+    for (auto k = s.neighbours().begin(w); k < s.neighbours().end(w); ++k) {
+      const std::int32_t f = s.neighbours().index[k];
       if (!is_fluid(p.kind[f])) continue;
       const double wf = s.kernel.value((p.position[w] - p.position[f]).norm());
       sum_w += wf;
@@ -43,7 +43,7 @@ void extrapolate_wall_velocity(const ParticleSystem<Dim>& s, const WallMotion<Di
     }
     u_visc[w] = sum_w > 0.0 ? Vec<Dim>(2.0 * motion.velocity[w] - sum_u / sum_w) : motion.velocity[w];
   }
-  s.halo.update(u_visc, s.n_owned());
+  s.halo().update(u_visc, s.n_owned());
 }
 
 template <int Dim>
@@ -55,8 +55,8 @@ void extrapolate_wall_pressure(ParticleSystem<Dim>& s, const WallMotion<Dim>& mo
     if (!is_wall(p.kind[w])) continue;
     double sum_w = 0.0, sum_p = 0.0;
     Vec<Dim> sum_rho_r = Vec<Dim>::Zero();
-    for (auto k = s.neighbours.begin(w); k < s.neighbours.end(w); ++k) {
-      const std::int32_t f = s.neighbours.index[k];
+    for (auto k = s.neighbours().begin(w); k < s.neighbours().end(w); ++k) {
+      const std::int32_t f = s.neighbours().index[k];
       if (!is_fluid(p.kind[f])) continue;
       const Vec<Dim> r_wf = p.position[w] - p.position[f];
       const double wf = s.kernel.value(r_wf.norm());
@@ -66,7 +66,7 @@ void extrapolate_wall_pressure(ParticleSystem<Dim>& s, const WallMotion<Dim>& mo
     }
     p.pressure[w] = sum_w > 0.0 ? (sum_p + (s.gravity - motion.acceleration[w]).dot(sum_rho_r)) / sum_w : 0.0;
   }
-  s.halo.update(p.pressure, s.n_owned());
+  s.halo().update(p.pressure, s.n_owned());
 }
 
 template void wall_motion<2>(ParticleSystem<2>&, double, WallMotion<2>&, bool);

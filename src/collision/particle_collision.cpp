@@ -17,8 +17,8 @@ std::int64_t resolve_collisions(ParticleSystem<Dim>& s, const WallMotion<Dim>& m
 #pragma omp parallel for schedule(static) reduction(+ : n_collisions)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!is_fluid(p.kind[i])) continue;
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-      const std::int32_t j = s.neighbours.index[k];
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+      const std::int32_t j = s.neighbours().index[k];
       const Vec<Dim> r_ij = p.position[i] - p.position[j];
       const double r2 = r_ij.squaredNorm();
       if (r2 >= d_c2 || r2 == 0.0) continue;

@@ -17,7 +17,7 @@
 
 #include "boundary/wall_boundary.hpp"
 #include "core/vec.hpp"
-#include "particles/particle_system.hpp"
+#include "system/particle_system.hpp"
 
 namespace isph {
 

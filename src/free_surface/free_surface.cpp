@@ -15,8 +15,8 @@ bool umbrella_is_empty(const ParticleSystem<Dim>& s, std::size_t i, const Vec<Di
   const auto& p = s.particles;
   const double h = s.kernel.h();
   const Vec<Dim> target = p.position[i] + h * n;
-  for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-    const std::int32_t j = s.neighbours.index[k];
+  for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+    const std::int32_t j = s.neighbours().index[k];
     const Vec<Dim> r_ji = p.position[j] - p.position[i];
     const Vec<Dim> r_jt = p.position[j] - target;
     if (r_ji.norm() >= std::sqrt(2.0) * h) {
@@ -49,8 +49,8 @@ std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const FreeSurfaceParame
     double div_r = 0.0;
     Vec<Dim> grad_c = Vec<Dim>::Zero();
     Mat<Dim> moment = Mat<Dim>::Zero();
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-      const std::int32_t j = s.neighbours.index[k];
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+      const std::int32_t j = s.neighbours().index[k];
       const PairGeometry<Dim> pair(s.kernel, p.position[i], p.position[j]);
       const double vj = s.volume(j);
       div_r -= vj * pair.r_ij.dot(pair.grad);
@@ -74,7 +74,7 @@ std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const FreeSurfaceParame
     }
   }
   // Ghost copies must carry their source's flag: the PPE of a neighbour reads it.
-  s.halo.update(p.free_surface, s.n_owned());
+  s.halo().update(p.free_surface, s.n_owned());
   return n_surface;
 }
 

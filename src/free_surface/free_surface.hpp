@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/vec.hpp"
-#include "particles/particle_system.hpp"
+#include "system/particle_system.hpp"
 
 namespace isph {
 

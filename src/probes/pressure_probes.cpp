@@ -25,7 +25,7 @@ std::vector<double> PressureProbes<Dim>::sample(const ParticleSystem<Dim>& s, do
   for (std::size_t k = 0; k < points_.size(); ++k) {
     Vec<Dim> x = points_[k], v, a;
     if (group_[k] >= 0) s.groups[group_[k]].at(t).point(points_[k], x, v, a);
-    s.grid.for_each_candidate(x, [&](std::int32_t f) {
+    s.grid().for_each_candidate(x, [&](std::int32_t f) {
       if (!is_fluid(p.kind[f])) return;
       const Vec<Dim> d = x - p.position[f];
       const double r = d.norm();

@@ -20,8 +20,8 @@ std::vector<double> wall_forces(ParticleSystem<Dim>& s, double t) {
   std::vector<double> force(s.groups.size() * Dim, 0.0);
   for (std::size_t i = 0; i < s.n_owned(); ++i) {
     if (!is_fluid(p.kind[i])) continue;
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-      const std::int32_t j = s.neighbours.index[k];
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+      const std::int32_t j = s.neighbours().index[k];
       if (!is_wall(p.kind[j]) || p.group[j] < 0) continue;
       const Vec<Dim> r_ij = p.position[i] - p.position[j];
       const double r = r_ij.norm();

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "boundary/wall_boundary.hpp"
-#include "particles/particle_system.hpp"
+#include "system/particle_system.hpp"
 
 namespace isph {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "case/case.hpp"
-#include "particles/particle_system.hpp"
+#include "system/particle_system.hpp"
 
 namespace isph {
 

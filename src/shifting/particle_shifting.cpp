@@ -26,8 +26,8 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
     if (!(diffusion > 0.0)) continue;
     Vec<Dim> grad_c = Vec<Dim>::Zero();
     bool near_surface = p.free_surface[i] != 0;
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-      const std::int32_t j = s.neighbours.index[k];
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+      const std::int32_t j = s.neighbours().index[k];
       const PairGeometry<Dim> pair(s.kernel, p.position[i], p.position[j]);
       const double ratio = pair.w / w_dx;
       grad_c += s.volume(j) * (1.0 + parameters.tensile_r * ratio * ratio * ratio * ratio) * pair.grad;
@@ -52,8 +52,8 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
     if (!is_fluid(p.kind[i]) || shift[i].squaredNorm() == 0.0) continue;
     Mat<Dim> grad_u = Mat<Dim>::Zero();  // grad_u(a, b) = d u_a / d x_b
     Mat<Dim> moment = Mat<Dim>::Zero();
-    for (auto k = s.neighbours.begin(i); k < s.neighbours.end(i); ++k) {
-      const std::int32_t j = s.neighbours.index[k];
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
+      const std::int32_t j = s.neighbours().index[k];
       if (!is_fluid(p.kind[j])) continue;
       const PairGeometry<Dim> pair(s.kernel, p.position[i], p.position[j]);
       const double vj = s.volume(j);

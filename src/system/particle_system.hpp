@@ -1,7 +1,7 @@
 #pragma once
-// Everything a scheme needs to evaluate SPH sums: the particles, the kernel, the cell grid and the neighbour
-// list, the periodic ghosts, the wall groups and the physical constants of the case. Schemes (solvers/) hold a
-// reference to one ParticleSystem and read and update its fields.
+// Everything a scheme needs to evaluate SPH sums: the particles, the kernel, the neighbour search (cell grid,
+// neighbour list, periodic ghosts), the wall groups and the physical constants of the case. Schemes (solvers/)
+// hold a reference to one ParticleSystem and read and update its fields.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -11,9 +11,7 @@
 #include "core/vec.hpp"
 #include "geometry/scene.hpp"
 #include "kernels/kernel.hpp"
-#include "neighbours/cell_grid.hpp"
-#include "neighbours/halo.hpp"
-#include "neighbours/neighbour_list.hpp"
+#include "neighbours/neighbour_search.hpp"
 #include "particles/particles.hpp"
 
 namespace isph {
@@ -23,9 +21,15 @@ class ParticleSystem {
  public:
   ParticleSystem(const Case& c, Scene<Dim> scene, Communicator comm = Communicator());
 
-  /// Rebuild ghosts, the cell grid and the neighbour lists for the current positions; every
-  /// `reorder_interval` steps first reorder the owned particles by cell for memory locality.
-  void update_neighbours(std::int64_t step);
+  /// Rebuild ghosts, the cell grid and the neighbour lists for the current positions (NeighbourSearch::update).
+  void update_neighbours(std::int64_t step) { search_.update(particles, step); }
+
+  /// Neighbour rows of the owned particles, periodic ghosts and the cell grid, as of the last update.
+  const NeighbourList& neighbours() const { return search_.list(); }
+  const Halo<Dim>& halo() const { return search_.halo(); }
+  const CellGrid<Dim>& grid() const { return search_.grid(); }
+  /// Reorders of the particles by cell so far: the PPE row order changes with each.
+  std::int64_t reorder_count() const { return search_.reorder_count(); }
 
   /// Inside the domain along every non-periodic axis (a periodic axis wraps at the next neighbour update).
   bool inside_domain(const Vec<Dim>& x) const {
@@ -44,13 +48,10 @@ class ParticleSystem {
 
   Particles<Dim> particles;
   std::vector<WallGroup<Dim>> groups;
-  Box<Dim> domain;
+  const Box<Dim> domain;
   std::vector<Box<Dim>> tank_interiors;
-  std::array<bool, Dim> periodic{};
+  const std::array<bool, Dim> periodic;
   Kernel<Dim> kernel;
-  CellGrid<Dim> grid;
-  NeighbourList neighbours;
-  Halo<Dim> halo;
   Communicator comm;
 
   double dx;            ///< initial particle spacing
@@ -60,11 +61,9 @@ class ParticleSystem {
   Vec<Dim> body_force;  ///< additional body force per unit mass (e.g. a channel-flow drive)
   double fluid_height;  ///< initial vertical extent of the fluid
   double fluid_top;     ///< initial height of the fluid surface
-  int reorder_interval;
-  std::int64_t reorder_count = 0;  ///< reorders so far: the PPE row order changes with each
 
  private:
-  Box<Dim> grid_box() const;
+  NeighbourSearch<Dim> search_;
 };
 
 }  // namespace isph
