@@ -58,6 +58,8 @@ endif()
 isph_require_pkgconfig(HDF5 hdf5-openmpi libhdf5-openmpi-dev)
 isph_require_config(yaml-cpp libyaml-cpp-dev)
 isph_require_config(Eigen3 libeigen3-dev)
+isph_require_config(nlohmann_json nlohmann-json3-dev)
+isph_require_config(CLI11 libcli11-dev)
 
 # PETSc, HDF5 and Eigen headers are not ours: include them as system headers so -Wall -Wextra stays about our code.
 foreach(tgt PkgConfig::PETSC PkgConfig::HDF5)
@@ -92,14 +94,14 @@ add_library(isph_lib STATIC ${ISPH_SRC})
 target_include_directories(isph_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
                                            ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(isph_lib PUBLIC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_CXX MPI::MPI_C
-                                      yaml-cpp Eigen3::Eigen)
+                                      yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(isph_lib PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
 file(GLOB ISPH_APP_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(isph ${ISPH_APP_SRC})
-target_link_libraries(isph PRIVATE isph_lib)
+target_link_libraries(isph PRIVATE isph_lib CLI11::CLI11)
 target_compile_definitions(isph PRIVATE ISPH_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
 
 # ---------------------------------------------------------------------------------------------------------------

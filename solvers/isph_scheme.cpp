@@ -4,8 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "collision/particle_collision.hpp"
 #include "core/error.hpp"
 #include "operators/sph_operators.hpp"
+#include "operators/viscous_term.hpp"
 #include "shifting/particle_shifting.hpp"
 #include "solvers/time_step.hpp"
 
@@ -13,12 +15,17 @@ namespace isph {
 
 template <int Dim>
 IsphScheme<Dim>::IsphScheme(const Case& c, ParticleSystem<Dim>& system, StageLog& log)
-    : case_(c), s_(system), log_(log), solver_(system.comm.comm(), c.pressure_solver) {
-  surface_parameters_.threshold = c.free_surface.threshold;
-  surface_parameters_.scan = c.free_surface.scan;
-  collision_parameters_.distance = c.collision.distance;
-  collision_parameters_.restitution = c.collision.restitution;
-}
+    : case_(c),
+      s_(system),
+      log_(log),
+      stages_{log.add("free_surface", "isphFreeSurface"),
+              log.add("predict", "isphPredict"),
+              log.add("assemble", "isphAssemblePPE"),
+              log.add("solve", "isphSolvePPE"),
+              log.add("correct", "isphCorrect"),
+              log.add("advance", "isphAdvance"),
+              log.add("shift", "isphShift")},
+      solver_(system.comm.comm(), c.pressure_solver) {}
 
 template <int Dim>
 double IsphScheme<Dim>::time_step() const {
@@ -28,50 +35,21 @@ double IsphScheme<Dim>::time_step() const {
 template <int Dim>
 StepReport IsphScheme<Dim>::step(double t, double dt, std::int64_t step_index) {
   StepReport report;
-  {
-    StageTimer timer(log_, Stage::free_surface);
-    report.n_surface = detect_free_surface();
-  }
-  {
-    StageTimer timer(log_, Stage::predict);
-    predict(t, dt);
-  }
-  {
-    StageTimer timer(log_, Stage::assemble);
-    assemble_ppe(dt);
-  }
-  PpeSolveResult solved;
-  {
-    StageTimer timer(log_, Stage::solve);
-    solved = solve_ppe();
-  }
-  if (solved.reason < 0) {
-    std::ostringstream msg;
-    msg << "step " << step_index << ": the pressure Poisson solve did not converge: KSP reason "
-        << converged_reason_name(solved.reason) << " after " << solved.iterations << " iterations (residual norm "
-        << solved.residual << "); try -ppe_ksp_monitor to watch it, or a smaller time.cfl";
-    throw RunError(msg.str());
-  }
+  report.n_surface = log_.time(stages_.free_surface, [&] { return detect_free_surface(); });
+  log_.time(stages_.predict, [&] { predict(t, dt); });
+  log_.time(stages_.assemble, [&] { assemble_ppe(dt); });
+  const PpeSolveResult solved = log_.time(stages_.solve, [&] { return solve_ppe(step_index); });
+  log_.time(stages_.correct, [&] { correct(dt); });
+  log_.time(stages_.advance, [&] { advance(t, dt); });
+  if (case_.shifting.enabled) log_.time(stages_.shift, [&] { shift(dt); });
   report.ksp_iterations = solved.iterations;
   report.ksp_residual = solved.residual;
-  {
-    StageTimer timer(log_, Stage::correct);
-    correct(dt);
-  }
-  {
-    StageTimer timer(log_, Stage::advance);
-    advance(t, dt);
-  }
-  if (case_.shifting.enabled) {
-    StageTimer timer(log_, Stage::shift);
-    shift(dt);
-  }
   return report;
 }
 
 template <int Dim>
 std::int64_t IsphScheme<Dim>::detect_free_surface() {
-  return isph::detect_free_surface(s_, surface_parameters_, surface_);
+  return isph::detect_free_surface(s_, case_.free_surface, surface_);
 }
 
 template <int Dim>
@@ -98,8 +76,7 @@ void IsphScheme<Dim>::predict(double t, double dt) {
       for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
         const std::int32_t j = s_.neighbours().index[k];
         const PairGeometry<Dim> pair(s_.kernel, p.position[i], p.position[j]);
-        // Morris et al. (1997), book eq. (1-7) with uniform nu and rho.
-        viscous += (2.0 * s_.nu * s_.volume(j) * pair.laplacian_factor(eta2)) * (u_visc_[i] - u_visc_[j]);
+        viscous += viscous_term_pair(pair, s_.nu, s_.volume(j), eta2, u_visc_[i], u_visc_[j]);
       }
     }
     u_star_[i] = p.velocity[i] + dt * (viscous + force);
@@ -136,13 +113,21 @@ void IsphScheme<Dim>::assemble_ppe(double dt) {
 }
 
 template <int Dim>
-PpeSolveResult IsphScheme<Dim>::solve_ppe() {
+PpeSolveResult IsphScheme<Dim>::solve_ppe(std::int64_t step_index) {
   auto& p = s_.particles;
   p_rows_.resize(ppe_.n_local);
   for (PetscInt r = 0; r < ppe_.n_local; ++r) p_rows_[r] = p.pressure[ppe_.particle[r]];
   const PpeSolveResult result = solver_.solve(ppe_, p_rows_);
   for (PetscInt r = 0; r < ppe_.n_local; ++r) p.pressure[ppe_.particle[r]] = p_rows_[r];
   s_.halo().update(p.pressure, s_.n_owned());
+  // The diverged pressure stays in the particles: the diagnostic frame written on failure shows it.
+  if (result.reason < 0) {
+    std::ostringstream msg;
+    msg << "step " << step_index << ": the pressure Poisson solve did not converge: KSP reason "
+        << converged_reason_name(result.reason) << " after " << result.iterations << " iterations (residual norm "
+        << result.residual << "); try -ppe_ksp_monitor to watch it, or a smaller time.cfl";
+    throw RunError(msg.str());
+  }
   return result;
 }
 
@@ -171,7 +156,7 @@ template <int Dim>
 void IsphScheme<Dim>::advance(double t, double dt) {
   auto& p = s_.particles;
   const auto n = static_cast<std::int64_t>(s_.n_owned());
-  if (case_.collision.enabled) resolve_collisions(s_, motion_, collision_parameters_);
+  if (case_.collision.enabled) resolve_collisions(s_, motion_, case_.collision);
   // Walls go exactly where their prescribed motion puts them at t + dt.
   WallMotion<Dim> next;
   wall_motion(s_, t + dt, next, /*move=*/true);
@@ -187,13 +172,9 @@ void IsphScheme<Dim>::advance(double t, double dt) {
 
 template <int Dim>
 void IsphScheme<Dim>::shift(double dt) {
-  ShiftingParameters parameters;
-  parameters.coefficient = case_.shifting.coefficient;
-  parameters.max_shift = case_.shifting.max_shift;
-  parameters.tensile_r = case_.shifting.tensile_correction;
   // The neighbour list is from r^n; particles moved at most C_u h since, so pairs that entered the support are at
   // its edge where W and grad W are negligible.
-  shift_particles(s_, surface_.normal, dt, parameters);
+  shift_particles(s_, surface_.normal, dt, case_.shifting);
 }
 
 template <int Dim>
@@ -201,7 +182,7 @@ void IsphScheme<Dim>::prepare_output(double t) {
   // Wall pressures (for output, probes and forces) by Adami's extrapolation from the fluid, and surface flags,
   // for the present positions.
   wall_motion(s_, t, motion_);
-  isph::detect_free_surface(s_, surface_parameters_, surface_);
+  isph::detect_free_surface(s_, case_.free_surface, surface_);
   extrapolate_wall_pressure(s_, motion_);
   // A frame is a possible restart point: the next solve builds a fresh preconditioner, as a restart from this
   // frame would (PressureSolver).

@@ -1,6 +1,6 @@
 #pragma once
 // Projection ISPH (Cummins & Rudman 1999; book section 1.3.2), with positions frozen during the projection as in
-// Lind et al. (2012). One step from t^n to t^{n+1}:
+// Lind et al. (2012). One step from t^n to t^{n+1}, after the driver has updated the neighbours for r^n:
 //
 //   detect_free_surface()  div(r) test and umbrella scan, outward normals, kernel-gradient corrections
 //   predict()              u* = u^n + dt (nu lap(u^n) + g + f)                     book (1-2), Morris (1-7)
@@ -10,18 +10,17 @@
 //   advance()              collisions, then r^{n+1} = r^n + dt u^{n+1}              (symplectic Euler)
 //   shift()                optional Fickian particle shifting, Lind et al. (2012)
 //
-// Each stage is a PETSc log event (StageLog). docs/theory.md gives every equation with its source.
+// Each stage is a PETSc log event (core/stage_log.hpp). docs/theory.md gives every equation with its source.
 #include <memory>
 #include <vector>
 
 #include "boundary/wall_boundary.hpp"
 #include "case/case.hpp"
-#include "collision/particle_collision.hpp"
+#include "core/stage_log.hpp"
 #include "free_surface/free_surface.hpp"
 #include "solvers/ppe_assembly.hpp"
 #include "solvers/pressure_solver.hpp"
 #include "solvers/scheme.hpp"
-#include "solvers/stage_log.hpp"
 #include "system/particle_system.hpp"
 
 namespace isph {
@@ -37,11 +36,13 @@ class IsphScheme : public Scheme<Dim> {
   void prepare_output(double t) override;
   std::string solver_description() const override { return solver_.description(); }
 
-  // The stages, public so that tests can drive them one at a time.
+  // The stages, in the order step() runs them; public so that tests can drive them one at a time
+  // (tests/test_isph_stages.cpp).
   std::int64_t detect_free_surface();
   void predict(double t, double dt);
   void assemble_ppe(double dt);
-  PpeSolveResult solve_ppe();
+  /// Solve the PPE into the particles' pressure; throws RunError (naming the step) when it does not converge.
+  PpeSolveResult solve_ppe(std::int64_t step_index);
   void correct(double dt);
   void advance(double t, double dt);
   void shift(double dt);
@@ -54,12 +55,15 @@ class IsphScheme : public Scheme<Dim> {
   /// Gw_i = rho0 (g - a_w) for every fluid particle, a_w the kernel-weighted acceleration of its wall neighbours.
   void compute_wall_gradient();
 
+  struct Stages {
+    StageLog::Stage free_surface, predict, assemble, solve, correct, advance, shift;
+  };
+
   const Case& case_;
   ParticleSystem<Dim>& s_;
   StageLog& log_;
+  Stages stages_;
   PressureSolver solver_;
-  FreeSurfaceParameters surface_parameters_;
-  CollisionParameters collision_parameters_;
 
   FreeSurfaceFields<Dim> surface_;
   WallMotion<Dim> motion_;

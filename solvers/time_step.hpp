@@ -10,9 +10,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <vector>
 
 #include "case/case.hpp"
+#include "core/error.hpp"
 #include "system/particle_system.hpp"
 
 namespace isph {
@@ -38,6 +40,25 @@ double incompressible_time_step(const ParticleSystem<Dim>& s, const Case::Time& 
   if (u > 0.0) dt = std::min(dt, t.cfl * h / u);
   if (s.nu > 0.0) dt = std::min(dt, t.viscous_number * h * h / s.nu);
   if (f > 0.0) dt = std::min(dt, t.force_number * std::sqrt(h / f));
+  return dt;
+}
+
+/// The step actually taken from t: the scheme's `dt`, shortened to land exactly on `next_stop` (the next output or
+/// the end time) without a sliver of a step: a remainder under two steps is split in two. Throws RunError when
+/// the result falls below time.dt_min (the flow is blowing up).
+inline double step_towards(double dt, double t, double next_stop, const Case::Time& limits, std::int64_t step) {
+  const double to_stop = next_stop - t;
+  if (to_stop <= dt) {
+    dt = to_stop;
+  } else if (to_stop < 2.0 * dt) {
+    dt = 0.5 * to_stop;
+  }
+  if (!(dt >= limits.dt_min)) {
+    std::ostringstream msg;
+    msg << "step " << step << ", t = " << t << " s: the time step " << dt
+        << " s fell below time.dt_min = " << limits.dt_min << " s (the flow is blowing up, or dt_min is too large)";
+    throw RunError(msg.str());
+  }
   return dt;
 }
 

@@ -6,41 +6,21 @@
 #include <unordered_map>
 
 #include "operators/sph_operators.hpp"
+#include "operators/viscous_term.hpp"
 #include "solvers/time_step.hpp"
 
 namespace isph {
 
-namespace {
-constexpr double tait_gamma = 7.0;
-}
-
 template <int Dim>
 WcsphScheme<Dim>::WcsphScheme(const Case& c, ParticleSystem<Dim>& system, StageLog& log)
-    : case_(c), s_(system), log_(log), tait_(c.wcsph.equation_of_state == "tait") {
-  // c0 = 10 U with U the expected maximum speed, sqrt(2 g H) for a column of height H falling (book 1.3.1), so
-  // that density varies by about 1%.
-  double u_max = c.wcsph.expected_max_speed;
-  if (!(u_max > 0.0)) u_max = std::sqrt(2.0 * system.gravity.norm() * std::max(system.fluid_height, system.dx));
-  c0_ = c.wcsph.sound_speed > 0.0 ? c.wcsph.sound_speed : 10.0 * u_max;
-  surface_parameters_.threshold = c.free_surface.threshold;
-  surface_parameters_.scan = c.free_surface.scan;
-}
-
-template <int Dim>
-double WcsphScheme<Dim>::pressure_of(double rho) const {
-  const double rho0 = s_.rho0;
-  if (!tait_) return c0_ * c0_ * (rho - rho0);
-  const double b = c0_ * c0_ * rho0 / tait_gamma;
-  return b * (std::pow(rho / rho0, tait_gamma) - 1.0);
-}
-
-template <int Dim>
-double WcsphScheme<Dim>::density_of(double p) const {
-  const double rho0 = s_.rho0;
-  if (!tait_) return rho0 + p / (c0_ * c0_);
-  const double b = c0_ * c0_ * rho0 / tait_gamma;
-  return rho0 * std::pow(std::max(1.0 + p / b, 1e-3), 1.0 / tait_gamma);
-}
+    : case_(c),
+      s_(system),
+      log_(log),
+      stages_{log.add("equation_of_state", "isphEOS"), log.add("rates", "isphRates"),
+              log.add("half_step", "isphHalfStep"), log.add("full_step", "isphFullStep")},
+      eos_(c.wcsph.equation_of_state, system.rho0,
+           weakly_compressible_sound_speed(c.wcsph.sound_speed, c.wcsph.expected_max_speed, system.gravity.norm(),
+                                           system.fluid_height, system.dx)) {}
 
 template <int Dim>
 void WcsphScheme<Dim>::start() {
@@ -68,8 +48,8 @@ void WcsphScheme<Dim>::start() {
   for (std::size_t i = 0; i < s_.n_owned(); ++i) {
     if (!is_fluid(p.kind[i])) continue;
     const double depth = top[column(i)] + 0.5 * s_.dx - p.position[i][up];
-    p.density[i] = density_of(s_.rho0 * g * depth);
-    p.pressure[i] = pressure_of(p.density[i]);
+    p.density[i] = eos_.density(s_.rho0 * g * depth);
+    p.pressure[i] = eos_.pressure(p.density[i]);
   }
   s_.halo().update(p.density, s_.n_owned());
 }
@@ -77,7 +57,7 @@ void WcsphScheme<Dim>::start() {
 template <int Dim>
 std::string WcsphScheme<Dim>::solver_description() const {
   std::ostringstream d;
-  d << "explicit (c0 = " << c0_ << " m/s, " << (tait_ ? "Tait" : "linear") << " EOS)";
+  d << "explicit (c0 = " << eos_.sound_speed() << " m/s, " << eos_.name() << " EOS)";
   return d.str();
 }
 
@@ -85,20 +65,26 @@ template <int Dim>
 double WcsphScheme<Dim>::time_step() const {
   const double h = s_.kernel.h();
   const double u = max_fluid_speed(s_);
-  return std::min(incompressible_time_step(s_, case_.time), case_.wcsph.acoustic_cfl * h / (c0_ + u));
+  return std::min(incompressible_time_step(s_, case_.time), case_.wcsph.acoustic_cfl * h / (eos_.sound_speed() + u));
+}
+
+template <int Dim>
+void WcsphScheme<Dim>::update_fluid_pressure() {
+  auto& p = s_.particles;
+  for (std::size_t i = 0; i < s_.n_owned(); ++i)
+    if (is_fluid(p.kind[i])) p.pressure[i] = eos_.pressure(p.density[i]);
 }
 
 template <int Dim>
 void WcsphScheme<Dim>::update_pressure(double t) {
   auto& p = s_.particles;
-  for (std::size_t i = 0; i < s_.n_owned(); ++i)
-    if (is_fluid(p.kind[i])) p.pressure[i] = pressure_of(p.density[i]);
+  update_fluid_pressure();
   s_.halo().update(p.pressure, s_.n_owned());
   // Adami et al. (2012): wall pressure from the fluid, wall density from the equation of state.
   wall_motion(s_, t, motion_);
   extrapolate_wall_pressure(s_, motion_);
   for (std::size_t i = 0; i < s_.n_owned(); ++i)
-    if (is_wall(p.kind[i])) p.density[i] = density_of(p.pressure[i]);
+    if (is_wall(p.kind[i])) p.density[i] = eos_.density(p.pressure[i]);
   s_.halo().update(p.density, s_.n_owned());
 }
 
@@ -111,6 +97,7 @@ void WcsphScheme<Dim>::rates(std::vector<double>& drho, std::vector<Vec<Dim>>& d
   const double alpha = case_.wcsph.artificial_viscosity;
   const double delta = case_.wcsph.density_diffusion ? case_.wcsph.density_diffusion_coefficient : 0.0;
   const double nu = case_.wcsph.laminar_viscosity ? s_.nu : 0.0;
+  const double c0 = eos_.sound_speed();
   const Vec<Dim> force = s_.gravity + s_.body_force;
   extrapolate_wall_velocity(s_, motion_, u_visc_);
   drho.assign(n, 0.0);
@@ -134,8 +121,8 @@ void WcsphScheme<Dim>::rates(std::vector<double>& drho, std::vector<Vec<Dim>>& d
         // Diffuse only the dynamic part of the density difference: its hydrostatic part rho_H(p_j - p_i) with
         // p_j - p_i = rho0 g . (r_j - r_i) is removed (Fourtakas et al. 2019), or still water would diffuse its
         // hydrostatic stratification away and ring.
-        const double rho_h = density_of(p_i + s_.rho0 * s_.gravity.dot(-pair.r_ij)) - density_of(p_i);
-        d_rho += delta * h * c0_ * (m_j / rho_j) * 2.0 * (rho_j - rho_i - rho_h) * (-pair.r_ij).dot(pair.grad) /
+        const double rho_h = eos_.density(p_i + s_.rho0 * s_.gravity.dot(-pair.r_ij)) - eos_.density(p_i);
+        d_rho += delta * h * c0 * (m_j / rho_j) * 2.0 * (rho_j - rho_i - rho_h) * (-pair.r_ij).dot(pair.grad) /
                  (pair.r * pair.r);
       }
       // Momentum (1-15) with Monaghan's artificial viscosity (1-18).
@@ -143,7 +130,7 @@ void WcsphScheme<Dim>::rates(std::vector<double>& drho, std::vector<Vec<Dim>>& d
       const double ur = u_ij.dot(pair.r_ij);
       if (alpha > 0.0 && ur < 0.0) {
         const double mu = h * ur / (pair.r * pair.r + eta2);
-        coeff += -alpha * c0_ * mu / (0.5 * (rho_i + rho_j));
+        coeff += -alpha * c0 * mu / (0.5 * (rho_i + rho_j));
       }
       acc -= m_j * coeff * pair.grad;
       if (nu > 0.0) acc += (2.0 * nu * (m_j / rho_j) * pair.laplacian_factor(eta2)) * (u_visc_[i] - u_visc_[j]);
@@ -155,53 +142,54 @@ void WcsphScheme<Dim>::rates(std::vector<double>& drho, std::vector<Vec<Dim>>& d
 
 template <int Dim>
 StepReport WcsphScheme<Dim>::step(double t, double dt, std::int64_t /*step_index*/) {
+  // Predictor-corrector (Monaghan 1994): half step with the rates at t^n, rates at the midpoint, full step.
+  log_.time(stages_.equation_of_state, [&] { update_pressure(t); });
+  log_.time(stages_.rates, [&] { rates(drho_, du_); });
+  log_.time(stages_.half_step, [&] { half_step(t, dt); });
+  log_.time(stages_.equation_of_state, [&] { update_pressure(t + 0.5 * dt); });
+  log_.time(stages_.rates, [&] { rates(drho_, du_); });
+  log_.time(stages_.full_step, [&] { full_step(t, dt); });
+  log_.time(stages_.equation_of_state, [&] { update_fluid_pressure(); });
+  return StepReport{};
+}
+
+template <int Dim>
+void WcsphScheme<Dim>::half_step(double t, double dt) {
   auto& p = s_.particles;
   const auto n = s_.n_owned();
-  StepReport report;
-  // Predictor-corrector (Monaghan 1994): half step with the rates at t^n, rates at the midpoint, full step.
-  {
-    StageTimer timer(log_, Stage::predict);
-    update_pressure(t);
-    rates(drho_, du_);
-    rho0_state_.assign(p.density.begin(), p.density.begin() + n);
-    u0_state_.assign(p.velocity.begin(), p.velocity.begin() + n);
-    x0_state_.assign(p.position.begin(), p.position.begin() + n);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!is_fluid(p.kind[i])) continue;
-      p.density[i] += 0.5 * dt * drho_[i];
-      p.velocity[i] += 0.5 * dt * du_[i];
-      p.position[i] += 0.5 * dt * p.velocity[i];
-    }
-    WallMotion<Dim> half;
-    wall_motion(s_, t + 0.5 * dt, half, /*move=*/true);
-    s_.halo().update(p.density, n);
-    s_.halo().update(p.velocity, n);
-    update_pressure(t + 0.5 * dt);
+  rho0_state_.assign(p.density.begin(), p.density.begin() + n);
+  u0_state_.assign(p.velocity.begin(), p.velocity.begin() + n);
+  x0_state_.assign(p.position.begin(), p.position.begin() + n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(p.kind[i])) continue;
+    p.density[i] += 0.5 * dt * drho_[i];
+    p.velocity[i] += 0.5 * dt * du_[i];
+    p.position[i] += 0.5 * dt * p.velocity[i];
   }
-  {
-    StageTimer timer(log_, Stage::correct);
-    rates(drho_, du_);
-    WallMotion<Dim> end;
-    wall_motion(s_, t + dt, end, /*move=*/true);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (is_wall(p.kind[i])) continue;
-      p.density[i] = rho0_state_[i] + dt * drho_[i];
-      p.velocity[i] = u0_state_[i] + dt * du_[i];
-      p.position[i] = x0_state_[i] + 0.5 * dt * (u0_state_[i] + p.velocity[i]);
-    }
+  WallMotion<Dim> half;
+  wall_motion(s_, t + 0.5 * dt, half, /*move=*/true);
+  s_.halo().update(p.density, n);
+  s_.halo().update(p.velocity, n);
+}
+
+template <int Dim>
+void WcsphScheme<Dim>::full_step(double t, double dt) {
+  auto& p = s_.particles;
+  const auto n = s_.n_owned();
+  WallMotion<Dim> end;
+  wall_motion(s_, t + dt, end, /*move=*/true);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_wall(p.kind[i])) continue;
+    p.density[i] = rho0_state_[i] + dt * drho_[i];
+    p.velocity[i] = u0_state_[i] + dt * du_[i];
+    p.position[i] = x0_state_[i] + 0.5 * dt * (u0_state_[i] + p.velocity[i]);
   }
-  {
-    StageTimer timer(log_, Stage::advance);
-    for (std::size_t i = 0; i < n; ++i)
-      if (is_fluid(p.kind[i])) p.pressure[i] = pressure_of(p.density[i]);
-  }
-  return report;
 }
 
 template <int Dim>
 void WcsphScheme<Dim>::prepare_output(double t) {
   update_pressure(t);
-  isph::detect_free_surface(s_, surface_parameters_, surface_);
+  isph::detect_free_surface(s_, case_.free_surface, surface_);
 }
 
 template class WcsphScheme<2>;

@@ -14,16 +14,26 @@
 //
 // Walls follow Adami, Hu & Adams (2012): wall pressure extrapolated from the fluid with the hydrostatic term, wall
 // density from the inverse equation of state, no-slip wall velocity for the viscous term. Time integration is the
-// two-stage predictor-corrector of Monaghan (1994) on the same neighbour list; dt from the acoustic CFL,
-// viscous and body-force limits.
+// two-stage predictor-corrector of Monaghan (1994) on the same neighbour list:
+//
+//   equation_of_state  p^n from rho^n; wall pressure and density (Adami)
+//   rates              drho/dt, du/dt at t^n
+//   half_step          rho, u, r to t^{n+1/2}; walls to r(t^{n+1/2})
+//   equation_of_state  p^{n+1/2}, walls
+//   rates              drho/dt, du/dt at t^{n+1/2}
+//   full_step          rho, u from t^n with the midpoint rates; r with the average of u^n and u^{n+1}
+//   equation_of_state  p^{n+1} of the fluid
+//
+// dt from the acoustic CFL, viscous and body-force limits.
 #include <string>
 #include <vector>
 
 #include "boundary/wall_boundary.hpp"
 #include "case/case.hpp"
+#include "core/stage_log.hpp"
+#include "fluid/equation_of_state.hpp"
 #include "free_surface/free_surface.hpp"
 #include "solvers/scheme.hpp"
-#include "solvers/stage_log.hpp"
 #include "system/particle_system.hpp"
 
 namespace isph {
@@ -41,21 +51,29 @@ class WcsphScheme : public Scheme<Dim> {
   /// Start from hydrostatic density, so that still water is in equilibrium (see wcsph_scheme.cpp).
   void start() override;
 
-  double sound_speed() const { return c0_; }
-  double pressure_of(double rho) const;
-  double density_of(double p) const;
+  const EquationOfState& equation_of_state() const { return eos_; }
 
  private:
+  /// Fluid pressure from density; wall pressure (Adami) and wall density at time t.
+  void update_pressure(double t);
+  /// Fluid pressure from density only.
+  void update_fluid_pressure();
   /// Rates of change of density and velocity for the current state.
   void rates(std::vector<double>& drho, std::vector<Vec<Dim>>& du);
-  void update_pressure(double t);
+  /// Keep the state at t^n and move fluid to t^{n+1/2} with the rates at t^n; walls to r(t + dt/2).
+  void half_step(double t, double dt);
+  /// Fluid from the kept state at t^n to t^{n+1} with the midpoint rates; walls to r(t + dt).
+  void full_step(double t, double dt);
+
+  struct Stages {
+    StageLog::Stage equation_of_state, rates, half_step, full_step;
+  };
 
   const Case& case_;
   ParticleSystem<Dim>& s_;
   StageLog& log_;
-  double c0_;
-  bool tait_;
-  FreeSurfaceParameters surface_parameters_;
+  Stages stages_;
+  EquationOfState eos_;
   FreeSurfaceFields<Dim> surface_;
   WallMotion<Dim> motion_;
   std::vector<Vec<Dim>> u_visc_;

@@ -29,9 +29,8 @@ ParticleSystem<Dim> make_system(const isph::Case& c) {
   return s;
 }
 
-isph::FreeSurfaceParameters parameters_of(const isph::Case& c, bool scan) {
-  isph::FreeSurfaceParameters p;
-  p.threshold = c.free_surface.threshold;
+isph::Case::FreeSurface parameters_of(const isph::Case& c, bool scan) {
+  isph::Case::FreeSurface p = c.free_surface;
   p.scan = scan;
   return p;
 }
@@ -165,12 +164,11 @@ void check_umbrella_scan_alone(const std::string& case_text,
                                const std::function<bool(const ParticleSystem<Dim>&, std::size_t)>& expected) {
   const isph::Case c = isph::read_case_text(case_text, "scan.yaml");
   auto s = make_system<Dim>(c);
-  isph::FreeSurfaceParameters parameters;
+  isph::Case::FreeSurface parameters;
   parameters.threshold = 0.0;
   parameters.scan = true;
-  parameters.candidate_eigenvalue = 1.0;
   isph::FreeSurfaceFields<Dim> fields;
-  isph::detect_free_surface(s, parameters, fields);
+  isph::detect_free_surface(s, parameters, fields, /*candidate_eigenvalue=*/1.0);
   INFO("dimension " << Dim << ", umbrella scan alone");
   check_flags(s, fields, [&](std::size_t i) { return expected(s, i); });
 }

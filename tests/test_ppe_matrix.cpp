@@ -57,11 +57,8 @@ ParticleSystem<Dim> make_tank(const char* text) {
   const isph::Case c = isph::read_case_text(text, "tank.yaml");
   ParticleSystem<Dim> s(c, isph::build_scene<Dim>(c));
   s.update_neighbours(0);
-  isph::FreeSurfaceParameters parameters;
-  parameters.threshold = c.free_surface.threshold;
-  parameters.scan = c.free_surface.scan;
   isph::FreeSurfaceFields<Dim> fields;
-  isph::detect_free_surface(s, parameters, fields);
+  isph::detect_free_surface(s, c.free_surface, fields);
   return s;
 }
 

@@ -4,7 +4,7 @@ namespace isph {
 
 template <int Dim>
 std::int64_t resolve_collisions(ParticleSystem<Dim>& s, const WallMotion<Dim>& motion,
-                                const CollisionParameters& parameters) {
+                                const Case::Collision& parameters) {
   auto& p = s.particles;
   const auto n = static_cast<std::int64_t>(s.n_owned());
   const double d_c = parameters.distance * s.dx;
@@ -35,7 +35,7 @@ std::int64_t resolve_collisions(ParticleSystem<Dim>& s, const WallMotion<Dim>& m
   return n_collisions;
 }
 
-template std::int64_t resolve_collisions<2>(ParticleSystem<2>&, const WallMotion<2>&, const CollisionParameters&);
-template std::int64_t resolve_collisions<3>(ParticleSystem<3>&, const WallMotion<3>&, const CollisionParameters&);
+template std::int64_t resolve_collisions<2>(ParticleSystem<2>&, const WallMotion<2>&, const Case::Collision&);
+template std::int64_t resolve_collisions<3>(ParticleSystem<3>&, const WallMotion<3>&, const Case::Collision&);
 
 }  // namespace isph

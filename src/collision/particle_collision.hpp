@@ -16,20 +16,16 @@
 #include <vector>
 
 #include "boundary/wall_boundary.hpp"
+#include "case/case.hpp"
 #include "core/vec.hpp"
 #include "system/particle_system.hpp"
 
 namespace isph {
 
-struct CollisionParameters {
-  double distance = 0.8;     ///< d_c in units of dx
-  double restitution = 0.2;  ///< e
-};
-
 /// Apply the collision model to the owned fluid velocities; returns the number of pairs that collided (this
 /// process).
 template <int Dim>
 std::int64_t resolve_collisions(ParticleSystem<Dim>& s, const WallMotion<Dim>& motion,
-                                const CollisionParameters& parameters);
+                                const Case::Collision& parameters);
 
 }  // namespace isph

@@ -33,8 +33,8 @@ bool umbrella_is_empty(const ParticleSystem<Dim>& s, std::size_t i, const Vec<Di
 }  // namespace
 
 template <int Dim>
-std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const FreeSurfaceParameters& parameters,
-                                 FreeSurfaceFields<Dim>& out) {
+std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const Case::FreeSurface& parameters,
+                                 FreeSurfaceFields<Dim>& out, double candidate_eigenvalue) {
   auto& p = s.particles;
   const auto n = static_cast<std::int64_t>(s.n_owned());
   out.div_r.assign(n, static_cast<double>(Dim));
@@ -65,7 +65,7 @@ std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const FreeSurfaceParame
     bool surface = div_r < parameters.threshold;
     if (!surface && parameters.scan && norm > 1e-8 / s.kernel.h()) {
       Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig(0.5 * (moment + moment.transpose()), Eigen::EigenvaluesOnly);
-      if (eig.eigenvalues().minCoeff() < parameters.candidate_eigenvalue)
+      if (eig.eigenvalues().minCoeff() < candidate_eigenvalue)
         surface = umbrella_is_empty(s, static_cast<std::size_t>(i), out.normal[i]);
     }
     if (surface) {
@@ -78,7 +78,9 @@ std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const FreeSurfaceParame
   return n_surface;
 }
 
-template std::int64_t detect_free_surface<2>(ParticleSystem<2>&, const FreeSurfaceParameters&, FreeSurfaceFields<2>&);
-template std::int64_t detect_free_surface<3>(ParticleSystem<3>&, const FreeSurfaceParameters&, FreeSurfaceFields<3>&);
+template std::int64_t detect_free_surface<2>(ParticleSystem<2>&, const Case::FreeSurface&, FreeSurfaceFields<2>&,
+                                             double);
+template std::int64_t detect_free_surface<3>(ParticleSystem<3>&, const Case::FreeSurface&, FreeSurfaceFields<3>&,
+                                             double);
 
 }  // namespace isph

@@ -18,16 +18,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "case/case.hpp"
 #include "core/vec.hpp"
 #include "system/particle_system.hpp"
 
 namespace isph {
 
-struct FreeSurfaceParameters {
-  double threshold = 1.5;              ///< div(r) below this: surface
-  bool scan = true;                    ///< run the umbrella scan on candidates
-  double candidate_eigenvalue = 0.75;  ///< lambda_min(M_i) below this makes a particle a scan candidate
-};
+/// lambda_min(M_i) below this makes a particle a candidate of the umbrella scan.
+inline constexpr double scan_candidate_eigenvalue = 0.75;
 
 template <int Dim>
 struct FreeSurfaceFields {
@@ -41,7 +39,7 @@ struct FreeSurfaceFields {
 /// Flag surface particles in `s.particles.free_surface` (owned and ghosts), fill `out`, and return the local number
 /// flagged.
 template <int Dim>
-std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const FreeSurfaceParameters& parameters,
-                                 FreeSurfaceFields<Dim>& out);
+std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const Case::FreeSurface& parameters,
+                                 FreeSurfaceFields<Dim>& out, double candidate_eigenvalue = scan_candidate_eigenvalue);
 
 }  // namespace isph

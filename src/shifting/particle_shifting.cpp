@@ -9,7 +9,7 @@ namespace isph {
 
 template <int Dim>
 double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& normal, double dt,
-                       const ShiftingParameters& parameters) {
+                       const Case::Shifting& parameters) {
   auto& p = s.particles;
   const auto n = static_cast<std::int64_t>(s.n_owned());
   const double h = s.kernel.h();
@@ -30,7 +30,7 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
       const std::int32_t j = s.neighbours().index[k];
       const PairGeometry<Dim> pair(s.kernel, p.position[i], p.position[j]);
       const double ratio = pair.w / w_dx;
-      grad_c += s.volume(j) * (1.0 + parameters.tensile_r * ratio * ratio * ratio * ratio) * pair.grad;
+      grad_c += s.volume(j) * (1.0 + parameters.tensile_correction * ratio * ratio * ratio * ratio) * pair.grad;
       near_surface |= is_fluid(p.kind[j]) && p.free_surface[j];
     }
     Vec<Dim> dr = -diffusion * grad_c;
@@ -72,7 +72,7 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
   return largest;
 }
 
-template double shift_particles<2>(ParticleSystem<2>&, const std::vector<Vec<2>>&, double, const ShiftingParameters&);
-template double shift_particles<3>(ParticleSystem<3>&, const std::vector<Vec<3>>&, double, const ShiftingParameters&);
+template double shift_particles<2>(ParticleSystem<2>&, const std::vector<Vec<2>>&, double, const Case::Shifting&);
+template double shift_particles<3>(ParticleSystem<3>&, const std::vector<Vec<3>>&, double, const Case::Shifting&);
 
 }  // namespace isph

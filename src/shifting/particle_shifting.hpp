@@ -14,21 +14,16 @@
 // velocity is carried to the new position by a first-order Taylor step, u_i += (dr . grad) u_i.
 #include <vector>
 
+#include "case/case.hpp"
 #include "core/vec.hpp"
 #include "system/particle_system.hpp"
 
 namespace isph {
 
-struct ShiftingParameters {
-  double coefficient = 2.0;  ///< A in D = A h |u| dt
-  double max_shift = 0.1;    ///< cap on |dr| in units of dx
-  double tensile_r = 0.2;    ///< R of the tensile correction (0 disables it)
-};
-
 /// Shift the owned fluid particles. `normal` and the free-surface flags must be current (FreeSurfaceFields);
 /// returns the largest shift applied, in units of dx (this process).
 template <int Dim>
 double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& normal, double dt,
-                       const ShiftingParameters& parameters);
+                       const Case::Shifting& parameters);
 
 }  // namespace isph

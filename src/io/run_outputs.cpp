@@ -1,0 +1,84 @@
+#include "io/run_outputs.hpp"
+
+#include "io/restart.hpp"
+#include "probes/wall_forces.hpp"
+
+namespace isph {
+
+namespace {
+
+std::vector<std::string> with_time(const std::vector<std::string>& names) {
+  std::vector<std::string> columns{"time"};
+  columns.insert(columns.end(), names.begin(), names.end());
+  return columns;
+}
+
+std::vector<double> row_at(double t, const std::vector<double>& values) {
+  std::vector<double> row{t};
+  row.insert(row.end(), values.begin(), values.end());
+  return row;
+}
+
+}  // namespace
+
+template <int Dim>
+RunOutputs<Dim>::RunOutputs(const std::string& dir, const Case& c, const ParticleSystem<Dim>& s, bool restart,
+                            const RunState& state)
+    : dir_(dir),
+      frames_enabled_(c.output.frames),
+      probes_(c.probes, s.groups),
+      gauges_(c.gauges, s.groups),
+      has_groups_(!s.groups.empty()),
+      xdmf_(dir + "/particles.xmf", "frames", Dim) {
+  const bool root = s.comm.is_root();
+  if (restart && root) xdmf_.reset(trim_outputs_after<Dim>(dir, state));
+  probe_csv_ = CsvWriter(dir + "/probes.csv", with_time(probes_.names()), root, restart);
+  if (gauges_.size() > 0) gauge_csv_ = CsvWriter(dir + "/gauges.csv", with_time(gauges_.names()), root, restart);
+  if (has_groups_) force_csv_ = CsvWriter(dir + "/forces.csv", with_time(wall_force_columns(s)), root, restart);
+  log_csv_ = CsvWriter(dir + "/log.csv",
+                       {"step", "time", "dt", "ksp_iterations", "ksp_residual", "n_fluid", "n_surface", "step_seconds"},
+                       root, restart);
+}
+
+template <int Dim>
+void RunOutputs<Dim>::frame(const std::string& name, const ParticleSystem<Dim>& s, const RunState& state) {
+  if (frames_enabled_) {
+    const FrameInfo info = write_frame(dir_ + "/frames", name, s.particles, state, s.comm);
+    if (s.comm.is_root()) xdmf_.add(info);
+  }
+  flush();
+}
+
+template <int Dim>
+std::string RunOutputs<Dim>::extra_frame(const std::string& name, const ParticleSystem<Dim>& s,
+                                         const RunState& state) {
+  write_frame(dir_ + "/frames", name, s.particles, state, s.comm);
+  flush();
+  return dir_ + "/frames/" + name;
+}
+
+template <int Dim>
+void RunOutputs<Dim>::sample(ParticleSystem<Dim>& s, double t) {
+  if (probes_.size() > 0) probe_csv_.row(row_at(t, probes_.sample(s, t)));
+  if (gauges_.size() > 0) gauge_csv_.row(row_at(t, gauges_.sample(s, t)));
+  if (has_groups_) force_csv_.row(row_at(t, wall_forces(s, t)));
+}
+
+template <int Dim>
+void RunOutputs<Dim>::log_step(const StepLogRow& r) {
+  log_csv_.row({static_cast<double>(r.step), r.time, r.dt, static_cast<double>(r.ksp_iterations), r.ksp_residual,
+                static_cast<double>(r.n_fluid), static_cast<double>(r.n_surface), r.step_seconds});
+}
+
+template <int Dim>
+void RunOutputs<Dim>::flush() {
+  probe_csv_.flush();
+  gauge_csv_.flush();
+  force_csv_.flush();
+  log_csv_.flush();
+}
+
+template class RunOutputs<2>;
+template class RunOutputs<3>;
+
+}  // namespace isph
