@@ -1,5 +1,7 @@
 #include "app/command_line.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include "core/error.hpp"
 
 namespace isph {
@@ -37,6 +39,37 @@ command line, 3 output not writable or frame unreadable, 4 interrupted (checkpoi
 )";
 }
 
+namespace {
+
+/// Our arguments and PETSc's, in their original order. PETSc options have one dash; the token right after one
+/// that does not start with a dash is its value (-ppe_ksp_type cg), and so is a negative number (-ppe_ksp_rtol
+/// -1, which starts with a dash anyway). Everything else is ours.
+void split_petsc_arguments(int argc, const char* const* argv, std::vector<std::string>& ours,
+                           std::vector<std::string>& petsc) {
+  bool after_petsc_option = false;
+  for (int k = 2; k < argc; ++k) {
+    const std::string a = argv[k];
+    const bool single_dash = a.size() > 1 && a[0] == '-' && a[1] != '-';
+    if (single_dash || (after_petsc_option && !a.empty() && a[0] != '-')) {
+      petsc.push_back(a);
+      after_petsc_option = single_dash;
+    } else {
+      ours.push_back(a);
+      after_petsc_option = false;
+    }
+  }
+}
+
+/// The one-line reason for an argument CLI11 left over: an unknown option or a second case file.
+[[noreturn]] void refuse_extra(const std::string& command, const std::string& extra) {
+  if (extra.rfind("--", 0) == 0)
+    throw InputError("unknown option '" + extra +
+                     "' (our options have two dashes: --out, --set; PETSc options have one, e.g. -ppe_ksp_type)");
+  throw InputError("unexpected argument '" + extra + "': isph " + command + " takes one case file (try: isph --help)");
+}
+
+}  // namespace
+
 CommandLine parse_command_line(int argc, const char* const* argv) {
   CommandLine cl;
   if (argc < 2) throw InputError("no command given (try: isph --help)");
@@ -51,46 +84,45 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
   }
   if (first != "run" && first != "compare") throw InputError("unknown command '" + first + "' (try: isph --help)");
   cl.command = first;
-  bool in_petsc_option = false;
-  for (int k = 2; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value_of = [&](const std::string& option) -> std::string {
-      const auto eq = a.find('=');
-      if (a.rfind(option + "=", 0) == 0) return a.substr(eq + 1);
-      if (k + 1 >= argc) throw InputError(option + " needs a value (try: isph --help)");
-      return argv[++k];
-    };
-    if (a == "--out" || a.rfind("--out=", 0) == 0) {
-      cl.out_dir = value_of("--out");
-      if (cl.out_dir.empty()) throw InputError("--out needs a directory");
-      in_petsc_option = false;
-    } else if (a == "--restart" || a.rfind("--restart=", 0) == 0) {
-      cl.restart = value_of("--restart");
-      if (cl.restart.empty()) throw InputError("--restart needs an output directory or a frame file");
-      in_petsc_option = false;
-    } else if (a == "--set" || a.rfind("--set=", 0) == 0) {
-      const std::string kv = value_of("--set");
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) throw InputError("--set needs key.path=value, got '" + kv + "'");
-      cl.overrides.push_back({kv.substr(0, eq), kv.substr(eq + 1)});
-      in_petsc_option = false;
-    } else if (a == "--help") {
-      cl.command = "help";
-      return cl;
-    } else if (a.rfind("--", 0) == 0) {
-      throw InputError("unknown option '" + a +
-                       "' (our options have two dashes: --out, --set; PETSc options "
-                       "have one, e.g. -ppe_ksp_type)");
-    } else if (!a.empty() && a[0] == '-') {
-      cl.petsc_args.push_back(a);
-      in_petsc_option = true;
-    } else if (cl.case_path.empty() && !in_petsc_option) {
-      cl.case_path = a;
-    } else {
-      // The value of the preceding PETSc option.
-      cl.petsc_args.push_back(a);
-      in_petsc_option = false;
-    }
+
+  std::vector<std::string> ours;
+  split_petsc_arguments(argc, argv, ours, cl.petsc_args);
+
+  // CLI11 parses our part; every message stays ours (docs/usage.md), so CLI11's own help is off and what it does
+  // not recognise is left over for refuse_extra().
+  CLI::App app("isph " + first);
+  app.set_help_flag();
+  app.allow_extras();
+  bool help = false;
+  std::vector<std::string> sets;
+  app.add_flag("--help", help);
+  app.add_option("--out", cl.out_dir);
+  app.add_option("--restart", cl.restart);
+  app.add_option("--set", sets)->allow_extra_args(false);
+  app.add_option("case", cl.case_path);
+  std::vector<std::string> reversed(ours.rbegin(), ours.rend());  // CLI11 takes the arguments last-first
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ArgumentMismatch& e) {
+    for (const char* option : {"--out", "--restart", "--set"})
+      if (std::string(e.what()).find(option) != std::string::npos)
+        throw InputError(std::string(option) + " needs a value (try: isph --help)");
+    throw InputError(std::string(e.what()) + " (try: isph --help)");
+  } catch (const CLI::ParseError& e) {
+    throw InputError(std::string(e.what()) + " (try: isph --help)");
+  }
+  if (help) {
+    cl.command = "help";
+    return cl;
+  }
+  for (const auto& extra : app.remaining()) refuse_extra(cl.command, extra);
+  if (app.count("--out") && cl.out_dir.empty()) throw InputError("--out needs a directory");
+  if (app.count("--restart") && cl.restart.empty())
+    throw InputError("--restart needs an output directory or a frame file");
+  for (const auto& kv : sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("--set needs key.path=value, got '" + kv + "'");
+    cl.overrides.push_back({kv.substr(0, eq), kv.substr(eq + 1)});
   }
   if (cl.case_path.empty())
     throw InputError("isph " + cl.command + " needs a case file: isph " + cl.command + " CASE (try: isph --help)");

@@ -143,6 +143,19 @@ void PressureSolver::finish_matrix(const PpeSystem& sys) {
   }
 }
 
+void PressureSolver::check_system(const PpeSystem& sys, const std::vector<PetscScalar>& p) const {
+  // What PETSc is handed must be consistent: a wrong size or column here would write outside PETSc's arrays.
+  ISPH_VERIFY(sys.n_local >= 0 && sys.n_local <= sys.n_global && sys.row_start + sys.n_local <= sys.n_global,
+              "rows [" << sys.row_start << ", " << sys.row_start + sys.n_local << ") of " << sys.n_global);
+  const auto n = static_cast<std::size_t>(sys.n_local);
+  ISPH_VERIFY(sys.row_ptr.size() == n + 1 && sys.rhs.size() == n && p.size() == n,
+              sys.row_ptr.size() << " row offsets, " << sys.rhs.size() << " right-hand sides and " << p.size()
+                                 << " unknowns for " << n << " rows");
+  ISPH_VERIFY(sys.col.size() == static_cast<std::size_t>(sys.row_ptr[n]) && sys.val.size() == sys.col.size(),
+              sys.col.size() << " columns and " << sys.val.size() << " values for " << sys.row_ptr[n] << " entries");
+  for (const PetscInt c : sys.col) ISPH_VERIFY(c >= 0 && c < sys.n_global, "column " << c << " of " << sys.n_global);
+}
+
 bool PressureSolver::needs_setup(const PpeSystem& sys) const {
   if (!set_up_ || sys.ordering != ordering_at_setup_ || solves_since_setup_ >= reuse_steps_) return true;
   // 1.5 x + 2: a margin above the step-to-step scatter of the count (one or two iterations) that still catches a
@@ -151,6 +164,7 @@ bool PressureSolver::needs_setup(const PpeSystem& sys) const {
 }
 
 PpeSolveResult PressureSolver::solve(const PpeSystem& sys, std::vector<PetscScalar>& p) {
+  check_system(sys, p);
   resize_vectors(sys);
   bool setup = needs_setup(sys);
   build_matrix(sys);

@@ -64,6 +64,8 @@ class PressureSolver {
   /// Symmetry flag and null space, after either assembly.
   void finish_matrix(const PpeSystem& sys);
   void resize_vectors(const PpeSystem& sys);
+  /// ISPH_VERIFY the sizes and column range of what is handed to PETSc.
+  void check_system(const PpeSystem& sys, const std::vector<PetscScalar>& p) const;
   /// Whether this solve must rebuild the preconditioner (see above).
   bool needs_setup(const PpeSystem& sys) const;
 

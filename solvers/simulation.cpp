@@ -179,10 +179,6 @@ class Simulation {
         throw IoError(path + ": particle id " + std::to_string(frame.particles.id[i]) + " belongs to wall group " +
                       std::to_string(frame.particles.group[i]) + ", but the case defines only " +
                       std::to_string(system_.groups.size()) + " (a different case file?)");
-    // Each process keeps the particles it owns; without MPI partitioning that is all of them on every rank, so
-    // restarts run on one process (docs/usage.md).
-    if (system_.comm.size() > 1)
-      throw InputError("--restart: restarting on more than one process is not supported yet");
     system_.particles = std::move(frame.particles);
     state_ = frame.state;
     state_.checkpoint = false;

@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "core/error.hpp"
 #include "kernels/kernel.hpp"
 
 namespace {
@@ -224,7 +225,7 @@ TEST_CASE("kernel is exactly zero at the support radius", "[kernels]") {
 
 TEST_CASE("kernel type names parse and print back", "[kernels]") {
   for (KernelType type : all_types) CHECK(isph::parse_kernel_type(isph::kernel_type_name(type)) == type);
-  CHECK_THROWS_AS(isph::parse_kernel_type("gaussian"), std::invalid_argument);
-  CHECK_THROWS_AS(Kernel<2>(KernelType::wendland_c2, 0.0), std::invalid_argument);
-  CHECK_THROWS_AS(Kernel<3>(KernelType::wendland_c2, -1.0), std::invalid_argument);
+  CHECK_THROWS_AS(isph::parse_kernel_type("gaussian"), isph::InputError);
+  CHECK_THROWS_AS(Kernel<2>(KernelType::wendland_c2, 0.0), isph::InternalError);
+  CHECK_THROWS_AS(Kernel<3>(KernelType::wendland_c2, -1.0), isph::InternalError);
 }

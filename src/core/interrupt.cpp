@@ -3,6 +3,8 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include "core/error.hpp"
+
 namespace isph {
 
 namespace {

@@ -12,7 +12,4 @@ void install_interrupt_handlers();
 /// True once SIGINT or SIGTERM has arrived.
 bool interrupt_requested();
 
-/// Exit status of a run stopped by a signal.
-inline constexpr int exit_interrupted = 4;
-
 }  // namespace isph

@@ -50,8 +50,7 @@ void RunOutputs<Dim>::frame(const std::string& name, const ParticleSystem<Dim>& 
 }
 
 template <int Dim>
-std::string RunOutputs<Dim>::extra_frame(const std::string& name, const ParticleSystem<Dim>& s,
-                                         const RunState& state) {
+std::string RunOutputs<Dim>::extra_frame(const std::string& name, const ParticleSystem<Dim>& s, const RunState& state) {
   write_frame(dir_ + "/frames", name, s.particles, state, s.comm);
   flush();
   return dir_ + "/frames/" + name;

@@ -40,8 +40,7 @@ class RunOutputs {
  public:
   /// Open the outputs of `dir` for the case and its particle system; with `restart`, trim what was written after
   /// `state` and continue the CSV files.
-  RunOutputs(const std::string& dir, const Case& c, const ParticleSystem<Dim>& s, bool restart,
-             const RunState& state);
+  RunOutputs(const std::string& dir, const Case& c, const ParticleSystem<Dim>& s, bool restart, const RunState& state);
 
   /// A regular frame (unless output.frames is false), added to particles.xmf; then flush().
   void frame(const std::string& name, const ParticleSystem<Dim>& s, const RunState& state);

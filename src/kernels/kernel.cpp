@@ -1,7 +1,8 @@
 #include "kernels/kernel.hpp"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "core/error.hpp"
 
 namespace isph {
 
@@ -9,7 +10,7 @@ KernelType parse_kernel_type(const std::string& name) {
   if (name == "wendland_c2") return KernelType::wendland_c2;
   if (name == "cubic_spline") return KernelType::cubic_spline;
   if (name == "quintic_spline") return KernelType::quintic_spline;
-  throw std::invalid_argument("one of wendland_c2, cubic_spline, quintic_spline");
+  throw InputError("kernel.type: unknown kernel '" + name + "' (one of wendland_c2, cubic_spline, quintic_spline)");
 }
 
 std::string kernel_type_name(KernelType type) {
@@ -54,7 +55,7 @@ Kernel<Dim>::Kernel(KernelType type, double h)
       support_q_(support_in_h(type)),
       support_radius_(support_q_ * h),
       norm_(normalisation(type, Dim) / std::pow(h, Dim)) {
-  if (!(h > 0.0)) throw std::invalid_argument("kernel smoothing length must be positive");
+  ISPH_VERIFY(h > 0.0, "kernel smoothing length h = " << h);
 }
 
 template <int Dim>

@@ -15,7 +15,7 @@ namespace isph {
 
 enum class KernelType { wendland_c2, cubic_spline, quintic_spline };
 
-KernelType parse_kernel_type(const std::string& name);  // throws std::invalid_argument
+KernelType parse_kernel_type(const std::string& name);  // throws InputError
 std::string kernel_type_name(KernelType type);
 
 template <int Dim>

@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include "core/error.hpp"
 
 namespace isph {
 
 template <int Dim>
 void CellGrid<Dim>::build(const Box<Dim>& box, double cell_size, const std::vector<Vec<Dim>>& positions,
                           std::size_t n) {
-  if (!(cell_size > 0.0)) throw std::invalid_argument("cell size must be positive");
+  ISPH_VERIFY(cell_size > 0.0, "cell size " << cell_size);
   origin_ = box.lo;
   cell_size_ = cell_size;
   inv_cell_size_ = 1.0 / cell_size;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/vec.hpp"
 #include "particles/particles.hpp"
 
@@ -26,6 +27,8 @@ class Halo {
   /// Copy the owned values of a per-particle array to its ghost entries (resizing it to p.size() first).
   template <class T>
   void update(std::vector<T>& field, std::size_t n_owned) const {
+    ISPH_VERIFY(field.size() >= n_owned,
+                "a field of " << field.size() << " entries for " << n_owned << " owned particles");
     field.resize(n_owned + source_.size());
     for (std::size_t k = 0; k < source_.size(); ++k) field[n_owned + k] = field[source_[k]];
   }

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "core/error.hpp"
+
 namespace isph {
 
 template <int Dim>
@@ -34,7 +36,8 @@ void Particles<Dim>::add_ghost(std::size_t source, const Vec<Dim>& x) {
 
 template <int Dim>
 void Particles<Dim>::permute(const std::vector<std::int32_t>& order) {
-  assert(n_ghost() == 0 && order.size() == size());
+  ISPH_VERIFY(n_ghost() == 0 && order.size() == size(),
+              "permute: " << order.size() << " indices for " << size() << " particles, " << n_ghost() << " ghosts");
   for_each_field([&order](auto& field) {
     auto old = field;
     for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
@@ -43,7 +46,8 @@ void Particles<Dim>::permute(const std::vector<std::int32_t>& order) {
 
 template <int Dim>
 std::size_t Particles<Dim>::compact(const std::vector<char>& keep) {
-  assert(n_ghost() == 0 && keep.size() == size());
+  ISPH_VERIFY(n_ghost() == 0 && keep.size() == size(),
+              "compact: " << keep.size() << " flags for " << size() << " particles, " << n_ghost() << " ghosts");
   std::size_t dropped = 0;
   for_each_field([&keep, &dropped](auto& field) {
     std::size_t w = 0;

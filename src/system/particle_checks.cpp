@@ -37,7 +37,8 @@ std::int64_t check_particles(ParticleSystem<Dim>& s, bool delete_outside, std::i
   }
   if (s.comm.any(!problem.empty())) {
     std::ostringstream msg;
-    msg << "step " << step << ", t = " << t << " s: " << (problem.empty() ? "a particle on another process failed" : problem);
+    msg << "step " << step << ", t = " << t
+        << " s: " << (problem.empty() ? "a particle on another process failed" : problem);
     throw RunError(msg.str());
   }
   const std::int64_t removed = s.comm.sum(n_outside);
