@@ -7,24 +7,30 @@ Fluid particles are coloured by the field, wall particles drawn in grey. Needs n
 (Debian python3-numpy python3-h5py python3-matplotlib).
 """
 import argparse
-import glob
-import os
 import sys
 
-import h5py
 import numpy as np
 
+# tools/ is this script's directory, so its packages import directly.
+import report_helpers
+from validation import isph_io
 
-def frame_at(directory, time):
-    best, best_dt = None, None
-    for path in sorted(glob.glob(os.path.join(directory, "frames", "frame_*.h5"))):
-        with h5py.File(path, "r") as f:
-            dt = abs(float(f.attrs["time"]) - time)
-        if best is None or dt < best_dt:
-            best, best_dt = path, dt
-    if best is None:
-        sys.exit(f"no frames under {directory}/frames")
-    return best
+
+def draw(ax, frame, field, vmin, vmax):
+    """One frame on `ax`: wall particles grey, fluid particles coloured by `field` (its magnitude for a vector)."""
+    x = frame["position"]
+    value = frame[field]
+    if value.ndim > 1:
+        value = np.linalg.norm(value, axis=1)
+    fluid = frame["kind"] == 0
+    ax.scatter(x[~fluid, 0], x[~fluid, 1], s=0.3, c="0.6", linewidths=0)
+    image = ax.scatter(x[fluid, 0], x[fluid, 1], s=0.6, c=value[fluid], cmap="viridis", linewidths=0,
+                       vmin=vmin, vmax=vmax)
+    ax.set_aspect("equal")
+    ax.set_title(f"t = {frame['time']:.2f} s")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    return image
 
 
 def main():
@@ -38,36 +44,26 @@ def main():
     parser.add_argument("--columns", type=int, default=2)
     args = parser.parse_args()
     try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = report_helpers.pyplot()
     except ImportError:
         sys.exit("matplotlib is not installed (Debian package python3-matplotlib): no plot made")
+    try:
+        isph_io.frame_files(args.directory)
+    except RuntimeError as e:  # no frames: a message, not a traceback
+        sys.exit(str(e))
+    fields = tuple(dict.fromkeys(("position", "kind", args.field)))
 
     rows = (len(args.times) + args.columns - 1) // args.columns
     cols = min(args.columns, len(args.times))
     fig, axes = plt.subplots(rows, cols, figsize=(6.5 * cols, 3.2 * rows), squeeze=False)
     image = None
     for ax, t in zip(axes.ravel(), args.times):
-        with h5py.File(frame_at(args.directory, t), "r") as f:
-            x = f["position"][:]
-            kind = f["kind"][:]
-            value = f[args.field][:]
-            time = float(f.attrs["time"])
-        if value.ndim > 1:
-            value = np.linalg.norm(value, axis=1)
-        fluid = kind == 0
-        ax.scatter(x[~fluid, 0], x[~fluid, 1], s=0.3, c="0.6", linewidths=0)
-        image = ax.scatter(x[fluid, 0], x[fluid, 1], s=0.6, c=value[fluid], cmap="viridis", linewidths=0,
-                           vmin=args.vmin, vmax=args.vmax)
-        ax.set_aspect("equal")
-        ax.set_title(f"t = {time:.2f} s")
-        ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
+        frame = isph_io.load_frame(isph_io.nearest_frame(args.directory, t), fields)
+        image = draw(ax, frame, args.field, args.vmin, args.vmax)
     for ax in axes.ravel()[len(args.times):]:
         ax.axis("off")
     fig.colorbar(image, ax=axes.ravel().tolist(), label=args.field + (" (Pa)" if args.field == "pressure" else ""))
-    fig.savefig(args.output, dpi=110, bbox_inches="tight")
+    report_helpers.save(fig, args.output, dpi=110)
     print(f"wrote {args.output}")
 
 

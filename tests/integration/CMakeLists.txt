@@ -1,9 +1,10 @@
 # Whole-run tests: run the isph executable on a case, then check the physics of its output with
-# check_run.py (which states each tolerance and where it comes from). They need /usr/bin/python3 with numpy and
-# h5py (tools/setup installs them).
+# check_run.py (which states each tolerance and where it comes from). They need /usr/bin/python3 with numpy, scipy,
+# h5py and PyYAML (tools/setup installs them).
 find_program(ISPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT ISPH_PYTHON)
-  message(FATAL_ERROR "/usr/bin/python3 not found: install the Debian packages 'python3-numpy python3-h5py'")
+  message(FATAL_ERROR "/usr/bin/python3 not found: install the Debian packages "
+                      "'python3-numpy python3-scipy python3-h5py python3-yaml'")
 endif()
 
 # isph_run_test(NAME CHECK CASE [ARGS...] CHECK_ARGS ...): run the case into a fresh directory, then check it.

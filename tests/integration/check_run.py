@@ -8,34 +8,24 @@
 
 Tolerances are stated next to each check with where they come from.
 """
-import csv
-import glob
-import json
 import os
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+
+from validation import isph_io  # noqa: E402
 
 RHO = 1000.0
 G = 9.81
 
 
 def frames(directory):
-    files = sorted(glob.glob(os.path.join(directory, "frames", "frame_*.h5")))
-    if not files:
-        sys.exit(f"no frames in {directory}/frames")
-    return files
-
-
-def load(path):
-    with h5py.File(path, "r") as f:
-        order = np.argsort(f["id"][:])
-        data = {k: f[k][:][order] for k in ("position", "velocity", "pressure", "density", "kind", "free_surface", "id")}
-        data["time"] = float(f.attrs["time"])
-        data["step"] = int(f.attrs["step"])
-        data["dimension"] = int(f.attrs["dimension"])
-    return data
+    try:
+        return isph_io.frame_files(directory)
+    except RuntimeError as e:  # no frames: a message, not a traceback
+        sys.exit(str(e))
 
 
 def fail(message):
@@ -48,25 +38,24 @@ def check_schema(directory):
                 "density": (1, np.float64), "kind": (1, np.int32), "free_surface": (1, np.uint8),
                 "id": (1, np.int64)}
     for path in frames(directory):
-        with h5py.File(path, "r") as f:
-            n = f["id"].shape[0]
-            dim = int(f.attrs["dimension"])
-            for name, (cols, dtype) in expected.items():
-                d = f[name]
-                shape = (n, dim) if cols == 2 else (n,)
-                if d.shape != shape or d.dtype != dtype:
-                    fail(f"{path}:{name} has shape {d.shape} {d.dtype}, expected {shape} {np.dtype(dtype)}")
-            for attr, dtype in (("time", np.float64), ("step", np.int64), ("dimension", np.int32)):
-                if attr not in f.attrs or np.asarray(f.attrs[attr]).dtype != dtype:
-                    fail(f"{path}: root attribute {attr} missing or not {np.dtype(dtype)}")
+        datasets, attributes = isph_io.frame_schema(path)
+        n = datasets["id"][0][0]
+        dim = int(attributes["dimension"])
+        for name, (cols, dtype) in expected.items():
+            shape, actual = datasets[name]
+            expected_shape = (n, dim) if cols == 2 else (n,)
+            if shape != expected_shape or actual != dtype:
+                fail(f"{path}:{name} has shape {shape} {actual}, expected {expected_shape} {np.dtype(dtype)}")
+        for attr, dtype in (("time", np.float64), ("step", np.int64), ("dimension", np.int32)):
+            if attr not in attributes or attributes[attr].dtype != dtype:
+                fail(f"{path}: root attribute {attr} missing or not {np.dtype(dtype)}")
     for name in ("particles.xmf", "probes.csv", "log.csv", "summary.json", "config.yaml"):
         if not os.path.exists(os.path.join(directory, name)):
             fail(f"{name} missing in {directory}")
-    with open(os.path.join(directory, "log.csv")) as f:
-        header = f.readline().strip()
+    header = ",".join(isph_io.log(directory))
     if header != "step,time,dt,ksp_iterations,ksp_residual,n_fluid,n_surface,step_seconds":
         fail(f"log.csv header is '{header}'")
-    summary = json.load(open(os.path.join(directory, "summary.json")))
+    summary = isph_io.summary(directory)
     for key in ("case", "scheme", "n_particles", "steps", "sim_time", "wall_seconds", "ksp_iterations",
                 "stage_seconds", "isph_version"):
         if key not in summary:
@@ -75,7 +64,7 @@ def check_schema(directory):
 
 
 def check_hydrostatic(directory, depth):
-    last = load(frames(directory)[-1])
+    last = isph_io.load_frame(frames(directory)[-1])
     fluid = last["kind"] == 0
     y = last["position"][fluid, -1]
     p = last["pressure"][fluid]
@@ -95,7 +84,7 @@ def check_hydrostatic(directory, depth):
 def check_hydrostatic_offset(directory, depth, dx):
     """p = 0 on the top particle row puts the pressure rho g dx/2 below hydrostatic everywhere (docs/theory.md):
     the relative L2 error must be that offset, (dx/2) sqrt(3)/H for a linear profile, and nothing more."""
-    last = load(frames(directory)[-1])
+    last = isph_io.load_frame(frames(directory)[-1])
     fluid = last["kind"] == 0
     z = last["position"][fluid, -1]
     p = last["pressure"][fluid]
@@ -115,11 +104,11 @@ def check_hydrostatic_offset(directory, depth, dx):
 def check_dam_break(directory, x_wall):
     files = frames(directory)
     dx = float(sys.argv[4]) if len(sys.argv) > 4 else 0.02
-    first = load(files[0])
+    first = isph_io.load_frame(files[0])
     n_fluid = int(np.sum(first["kind"] == 0))
     fronts = []
     for path in files:
-        d = load(path)
+        d = isph_io.load_frame(path)
         fluid = d["kind"] == 0
         if int(fluid.sum()) != n_fluid or not np.array_equal(d["id"], first["id"]):
             fail(f"{path}: particle count or ids changed ({int(fluid.sum())} fluid, expected {n_fluid})")
@@ -140,9 +129,9 @@ def check_dam_break(directory, x_wall):
         fail(f"front retreated by {-steps.min()} m before reaching the wall: {fronts}")
     if fronts[-1] <= fronts[0] + 0.1:
         fail(f"the front did not advance: {fronts}")
-    log = list(csv.DictReader(open(os.path.join(directory, "log.csv"))))
+    log = isph_io.log(directory)
     print(f"{len(files)} frames, {n_fluid} fluid particles conserved, front {fronts[0]:.3f} -> {fronts[-1]:.3f} m, "
-          f"{len(log)} steps, max KSP iterations {max(int(r['ksp_iterations']) for r in log)}")
+          f"{len(log['step'])} steps, max KSP iterations {int(log['ksp_iterations'].max())}")
 
 
 def check_deletion(directory):
@@ -150,8 +139,8 @@ def check_deletion(directory):
     and in log.csv alike; ids are never reused; the wall is untouched; and the PETSc options survive the change
     in the number of PPE unknowns (the run log shows the -ppe_ksp_view output once per solve)."""
     files = frames(directory)
-    first, last = load(files[0]), load(files[-1])
-    summary = json.load(open(os.path.join(directory, "summary.json")))
+    first, last = isph_io.load_frame(files[0]), isph_io.load_frame(files[-1])
+    summary = isph_io.summary(directory)
     deleted = summary["deleted_particles"]
     n0 = int(np.sum(first["kind"] == 0))
     n1 = int(np.sum(last["kind"] == 0))
@@ -161,10 +150,9 @@ def check_deletion(directory):
         fail("no particle was deleted: the case does not exercise domain.outside: delete")
     if n1 + deleted != n0:
         fail(f"{n0} fluid particles at the start, {n1} at the end and {deleted} deleted do not add up")
-    with open(os.path.join(directory, "log.csv")) as f:
-        rows = list(csv.DictReader(f))
-    if int(rows[-1]["n_fluid"]) != n1:
-        fail(f"log.csv n_fluid {rows[-1]['n_fluid']} at the end, the last frame has {n1}")
+    log = isph_io.log(directory)
+    if int(log["n_fluid"][-1]) != n1:
+        fail(f"log.csv n_fluid {int(log['n_fluid'][-1])} at the end, the last frame has {n1}")
     # Deleting never renumbers: the remaining ids are a subset of the initial ones.
     if not set(last["id"]).issubset(set(first["id"])):
         fail("the last frame has ids that the first frame did not have")
@@ -174,8 +162,8 @@ def check_deletion(directory):
         fail("wall particles changed")
     with open(directory + ".log") as f:
         views = f.read().count("KSP Object: (ppe_)")
-    if views != len(rows):
-        fail(f"-ppe_ksp_view printed {views} times for {len(rows)} solves: options lost after a change of size")
+    if views != len(log["step"]):
+        fail(f"-ppe_ksp_view printed {views} times for {len(log['step'])} solves: options lost after a change of size")
 
 
 if __name__ == "__main__":

@@ -25,7 +25,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 
-from validation import isph_io, waves  # noqa: E402
+from validation import isph_io, neighbours, waves  # noqa: E402
 
 # Walls are placed exactly at r(t) (src/boundary/wall_boundary.cpp, wall_motion with move = true) from their
 # reference positions, in double precision: the only error is round-off in c + d + R (r0 - c), a few ulp of the
@@ -120,10 +120,10 @@ def check_no_penetration(fs, points, paddle_x, dx, layers=3):
 
 def check_piston(directory):
     fs = frames(directory)
-    H = waves.motion_value(directory, "wave_height")
-    T = waves.motion_value(directory, "period")
-    h = waves.motion_value(directory, "depth")
-    ramp = waves.motion_value(directory, "ramp")
+    H = isph_io.motion_value(directory, "wave_height")
+    T = isph_io.motion_value(directory, "period")
+    h = isph_io.motion_value(directory, "depth")
+    ramp = isph_io.motion_value(directory, "ramp")
     check_fluid_count(fs)
     check_fixed_walls(fs)
     expected = lambda t: float(waves.piston_displacement(t, H, T, h, ramp))  # noqa: E731
@@ -163,8 +163,8 @@ def goring_paddle(t_query, H, d, n=200000):
 
 def check_solitary(directory):
     fs = frames(directory)
-    H = waves.motion_value(directory, "wave_height")
-    d = waves.motion_value(directory, "depth")
+    H = isph_io.motion_value(directory, "wave_height")
+    d = isph_io.motion_value(directory, "depth")
     check_fluid_count(fs)
     check_fixed_walls(fs)
     times = np.array([f["time"] for f in fs])
@@ -192,11 +192,10 @@ def check_sway(directory, length=1.0, height=0.6):
     fs = frames(directory)
     dx = isph_io.config_number(directory, "particle_spacing")
     check_fluid_count(fs)
-    with open(os.path.join(directory, "config.yaml")) as f:  # motion.amplitude is a vector: its x component
-        amp = float(f.read().split("amplitude: [", 1)[1].split(",", 1)[0])
-    T = waves.motion_value(directory, "period")
-    ramp = waves.motion_value(directory, "ramp")
-    stop = waves.motion_value(directory, "stop")
+    amp = float(isph_io.motion(directory)["amplitude"][0])  # a vector: its x component
+    T = isph_io.motion_value(directory, "period")
+    ramp = isph_io.motion_value(directory, "ramp")
+    stop = isph_io.motion_value(directory, "stop")
 
     def expected(t):
         return float(amp * waves.envelope(t, ramp, stop, T) * np.sin(2 * np.pi * t / T))
@@ -248,22 +247,21 @@ def check_polyline(directory):
     dx = isph_io.config_number(directory, "particle_spacing")
     wall = f["position"][f["kind"] == 1]
     fluid = f["position"][f["kind"] == 0]
-    d = np.sqrt(((wall[:, None, :] - wall[None, :, :]) ** 2).sum(axis=2))
-    np.fill_diagonal(d, np.inf)
+    nearest = neighbours.nearest_distance(wall)  # for each wall particle, its nearest other wall particle
     # dx/2: the clash distance of the generator; without the overlap removal two layers cross at a vertex that
     # turns towards the solid and pairs come arbitrarily close.
-    if not d.min() >= 0.5 * dx * (1 - 1e-9):
-        fail(f"two wall particles are {d.min() / dx:.3f} dx apart (< dx/2)")
+    if not nearest.min() >= 0.5 * dx * (1 - 1e-9):
+        fail(f"two wall particles are {nearest.min() / dx:.3f} dx apart (< dx/2)")
     # Every wall particle keeps a neighbour within 1.2 dx: the layers are dx apart and the spacing along a segment
     # is L/round(L/dx) <= 1.2 dx for segments longer than 2.5 dx; removal that left a hole would isolate particles.
-    if not d.min(axis=1).max() <= 1.2 * dx:
-        fail(f"a wall particle has no neighbour within 1.2 dx ({d.min(axis=1).max() / dx:.3f} dx)")
-    df = np.sqrt(((fluid[:, None, :] - wall[None, :, :]) ** 2).sum(axis=2)).min()
+    if not nearest.max() <= 1.2 * dx:
+        fail(f"a wall particle has no neighbour within 1.2 dx ({nearest.max() / dx:.3f} dx)")
+    df = neighbours.nearest_distance(fluid, wall).min()
     # dx/2 (1 - 1e-9): the carving removes fluid closer than dx/2 to the wall line, and the first layer lies dx/2
     # beyond the line, so fluid and wall particles are at least dx/2 apart (the generator's overlap check too).
     if not df >= 0.5 * dx * (1 - 1e-9):
         fail(f"a fluid particle is {df / dx:.3f} dx from a wall particle (< dx/2)")
-    print(f"wall_polyline: {len(wall)} wall particles, closest pair {d.min() / dx:.3f} dx, closest fluid-wall "
+    print(f"wall_polyline: {len(wall)} wall particles, closest pair {nearest.min() / dx:.3f} dx, closest fluid-wall "
           f"{df / dx:.3f} dx")
 
 

@@ -5,36 +5,42 @@ set -euo pipefail
 what=$1 isph=$2 python=$3 work=$4 case=$5
 rm -rf "$work"; mkdir -p "$work"
 coarse=(--set particle_spacing=0.02 --set time.output_interval=0.05)
+# The frames are read by the one reader of run outputs, tools/validation/isph_io.py.
+tools=$(cd "$(dirname "$0")/../../tools" && pwd)
 
 frames_identical() {  # frames_identical DIR_A DIR_B NAME...: every dataset of the named frames bitwise equal
   local a=$1 b=$2; shift 2
-  "$python" - "$a" "$b" "$@" <<'PY'
-import sys, h5py, numpy as np
-a, b = sys.argv[1], sys.argv[2]
-for name in sys.argv[3:]:
-    with h5py.File(f"{a}/frames/{name}") as fa, h5py.File(f"{b}/frames/{name}") as fb:
-        for k in fa:
-            if not np.array_equal(fa[k][:], fb[k][:]):
-                sys.exit(f"FAIL: {name}:{k} differs between the uninterrupted and the restarted run")
-        if fa.attrs["time"] != fb.attrs["time"] or fa.attrs["step"] != fb.attrs["step"]:
-            sys.exit(f"FAIL: {name}: time or step differ")
-print("restarted run bitwise identical to the uninterrupted one:", ", ".join(sys.argv[3:]))
+  "$python" - "$tools" "$a" "$b" "$@" <<'PY'
+import sys
+import numpy as np
+sys.path.insert(0, sys.argv[1])
+from validation import isph_io
+a, b = sys.argv[2], sys.argv[3]
+for name in sys.argv[4:]:
+    (da, aa), (db, ab) = isph_io.raw_frame(f"{a}/frames/{name}"), isph_io.raw_frame(f"{b}/frames/{name}")
+    for k in da:
+        if not np.array_equal(da[k], db[k]):
+            sys.exit(f"FAIL: {name}:{k} differs between the uninterrupted and the restarted run")
+    if aa["time"] != ab["time"] or aa["step"] != ab["step"]:
+        sys.exit(f"FAIL: {name}: time or step differ")
+print("restarted run bitwise identical to the uninterrupted one:", ", ".join(sys.argv[4:]))
 PY
 }
 
 all_frames_readable() {  # every frame under its final name opens and has complete datasets
-  "$python" - "$1" <<'PY'
-import sys, glob, h5py
-files = sorted(glob.glob(sys.argv[1] + "/frames/frame_*.h5"))
-if not files:
+  "$python" - "$tools" "$1" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+from validation import isph_io
+try:
+    files = isph_io.frame_files(sys.argv[2])
+except RuntimeError:
     sys.exit("FAIL: no frames were written before the kill")
 for f in files:
-    with h5py.File(f, "r") as h:
-        n = h["id"].shape[0]
-        for k in ("position", "velocity", "pressure", "density", "kind", "free_surface", "id"):
-            if h[k].shape[0] != n:
-                sys.exit(f"FAIL: {f}:{k} incomplete")
-        h["pressure"][:]
+    data, _ = isph_io.raw_frame(f, isph_io.FIELDS)  # reads every dataset in full
+    for k in isph_io.FIELDS:
+        if len(data[k]) != len(data["id"]):
+            sys.exit(f"FAIL: {f}:{k} incomplete")
 print(f"{len(files)} frames readable after the kill")
 PY
 }

@@ -1,48 +1,28 @@
 """Particle shifting (src/shifting/): does it remove clustering and voids, and does it leave the still-water and
 standing-wave validations alone? Measures of particle order for the runs of tools/validation/runs.py's shifting
 study (docs/validation.md, "Particle shifting")."""
-import os
-
 import numpy as np
 
-from . import hydrostatic, isph_io, standing_wave
+from . import hydrostatic, isph_io, neighbours, standing_wave
 
 
 def concentration(frame, dx, h_over_dx=1.3):
     """For every fluid particle: the kernel sum C_i = sum_j V_j W_ij over fluid and wall particles (Wendland C2,
     the default kernel; 1 on a full regular lattice up to the lattice sum 1.0 +- 0.01), the distance to its
-    nearest neighbour in units of dx, and the number of free-surface particles in its support. A cell grid of
-    cells 2h wide keeps this linear in the number of particles."""
+    nearest neighbour in units of dx, and the number of free-surface particles in its support (itself
+    included)."""
     x = frame["position"]
     h = h_over_dx * dx
-    support = 2.0 * h
-    volume = dx ** x.shape[1]
-    alpha = 7.0 / (4.0 * np.pi * h * h)
-    cell = np.floor((x - x.min(axis=0)) / support).astype(np.int64)
-    stride = int(cell[:, 1].max()) + 3
-    key = cell[:, 0] * stride + cell[:, 1]
-    order = np.argsort(key, kind="stable")
-    sorted_keys = key[order]
-    surface = (frame["free_surface"] != 0) & (frame["kind"] == 0)
     fluid = np.where(frame["kind"] == 0)[0]
-    c = np.zeros(len(x))
-    nearest = np.full(len(x), np.inf)
-    surface_neighbours = np.zeros(len(x), dtype=int)
-    for ox in (-1, 0, 1):
-        for oy in (-1, 0, 1):
-            target = key[fluid] + ox * stride + oy
-            lo = np.searchsorted(sorted_keys, target, "left")
-            hi = np.searchsorted(sorted_keys, target, "right")
-            for m in range(int((hi - lo).max(initial=0))):
-                has = (hi - lo) > m
-                i = fluid[has]
-                j = order[lo[has] + m]
-                r = np.linalg.norm(x[i] - x[j], axis=1)
-                q = r / h
-                w = np.where(q < 2.0, alpha * (1.0 - q / 2.0) ** 4 * (2.0 * q + 1.0), 0.0)
-                np.add.at(c, i, volume * w)
-                np.minimum.at(nearest, i, np.where(i == j, np.inf, r))
-                np.add.at(surface_neighbours, i, (surface[j] & (q < 2.0)).astype(int))
+    surface = (frame["free_surface"] != 0) & (frame["kind"] == 0)
+    i, j, r = neighbours.pairs(x, 2.0 * h)
+    # Only the sums of fluid particles are wanted; their neighbours j may be fluid or wall.
+    keep = frame["kind"][i] == 0
+    i, j, r = i[keep], j[keep], r[keep]
+    n = len(x)
+    c = np.bincount(i, dx ** x.shape[1] * neighbours.wendland_c2(r, h, x.shape[1]), n)
+    surface_neighbours = np.bincount(i, surface[j] & (r / h < 2.0), n).astype(int)
+    nearest = neighbours.nearest_distance(x)
     return c[fluid], nearest[fluid] / dx, surface_neighbours[fluid]
 
 
@@ -61,15 +41,8 @@ def order_measures(directory, frame_index=-1):
 
 
 def enabled(directory):
-    """Whether shifting was on in a run, from the `shifting:` section of its config.yaml."""
-    inside = False
-    with open(os.path.join(directory, "config.yaml")) as f:
-        for line in f:
-            if not line.startswith(" "):
-                inside = line.strip() == "shifting:"
-            elif inside and line.strip().startswith("enabled:"):
-                return line.split(":", 1)[1].strip() == "true"
-    raise RuntimeError(f"{directory}/config.yaml has no shifting.enabled")
+    """Whether shifting was on in a run: shifting.enabled of its config.yaml."""
+    return isph_io.config_value(directory, "shifting.enabled") is True
 
 
 def occupied_area_growth(directory):

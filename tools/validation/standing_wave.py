@@ -1,7 +1,5 @@
 """Standing wave in a closed tank (cases/standing_wave.yaml): period and amplitude at the wall gauge x = 0 against
 linear theory."""
-import os
-
 import numpy as np
 
 from . import isph_io, reference
@@ -26,7 +24,7 @@ def linear_signal(t):
 
 
 def gauge_signal(directory, name=GAUGE):
-    g = isph_io.read_csv(os.path.join(directory, "gauges.csv"))
+    g = isph_io.gauges(directory)
     return g["time"], g[name] - DEPTH
 
 
@@ -101,7 +99,7 @@ def analyse(directory):
     window = t <= PERIODS * T0 + 1e-12
     T_fit = fitted_period(t[window], e[window])
     T_cross, crossings = crossing_period(t[window], e[window])
-    g = isph_io.read_csv(os.path.join(directory, "gauges.csv"))
+    g = isph_io.gauges(directory)
     odd = 0.5 * (g["x0"] - g["x1"])
     T_odd = fitted_period(t[window], odd[window])
     span = t <= PERIODS * T_odd + 1e-12

@@ -5,7 +5,7 @@ import os
 
 import numpy as np
 
-from . import isph_io
+from . import isph_io, neighbours
 
 G = 9.81
 
@@ -82,27 +82,7 @@ def stoker(h0, h1, g=G):
 
 
 # ---------------------------------------------------------------------------------------------------------------
-# Reading
-
-
-def motion_value(directory, key, block=0):
-    """A number of the `motion` mapping of the block-th moving wall block in config.yaml (e.g. wave_height), so
-    that a --set override is what the analysis uses."""
-    seen = -1
-    inside = False
-    with open(os.path.join(directory, "config.yaml")) as f:
-        for line in f:
-            if line.strip() == "motion:":
-                seen += 1
-                inside = seen == block
-                continue
-            if inside and line.strip().startswith(key + ":"):
-                return float(line.split(":", 1)[1])
-    raise RuntimeError(f"{directory}/config.yaml: no motion key '{key}'")
-
-
-def gauges(directory):
-    return isph_io.read_csv(os.path.join(directory, "gauges.csv"))
+# Measures of the gauge signals and the frames
 
 
 def zero_crossing_waves(t, e):
@@ -205,7 +185,7 @@ def wavemaker_window(x, w=WAVEMAKER):
 
 
 def analyse_wavemaker(directory, w=WAVEMAKER):
-    g = gauges(directory)
+    g = isph_io.gauges(directory)
     t = g["time"]
     k = wave_number(w["period"], w["depth"])
     res = {"k": k, "wavelength": 2 * np.pi / k, "stroke": piston_stroke(w["height"], w["period"], w["depth"]),
@@ -268,23 +248,21 @@ def runup_series(directory, s=SOLITARY):
         x = f["position"][f["kind"] == 0]
         dist = (x - np.array([toe, 0.0])) @ normal  # distance above the slope line
         cand = np.where((x[:, 0] > toe) & (dist < 2 * dx) & (x[:, 1] > d - 0.5 * dx))[0]
-        best = -np.inf
-        for i in cand[np.argsort(-x[cand, 1])]:
-            near = np.sum(np.sum((x - x[i]) ** 2, axis=1) < (1.5 * dx) ** 2) - 1
-            if near >= 2:
-                best = x[i, 1]
-                break
+        # The highest candidate with at least two fluid neighbours within 1.5 dx.
+        highest_first = cand[np.argsort(-x[cand, 1])]
+        held = highest_first[neighbours.neighbour_counts(x, 1.5 * dx, highest_first) >= 2]
+        best = x[held[0], 1] if len(held) else -np.inf
         times.append(f["time"])
         runup.append(best - d if np.isfinite(best) else 0.0)
     return np.array(times), np.array(runup)
 
 
 def analyse_solitary(directory, s=SOLITARY):
-    H = motion_value(directory, "wave_height")
+    H = isph_io.motion_value(directory, "wave_height")
     d = s["depth"]
     c = solitary_speed(H, d)
     K = solitary_k(H, d)
-    g = gauges(directory)
+    g = isph_io.gauges(directory)
     t = g["time"]
     arrivals = {}
     for name, x in s["speed_gauges"].items():
@@ -344,7 +322,7 @@ def damped_frequency(t, e, omega0):
 
 
 def analyse_sloshing(directory, s=SLOSHING):
-    g = gauges(directory)
+    g = isph_io.gauges(directory)
     t = g["time"]
     omega1 = sloshing_omega(1, s["length"], s["depth"])
     odd = 0.5 * (g["w0"] - g["w1"])
@@ -366,8 +344,8 @@ def analyse_sloshing(directory, s=SLOSHING):
 
 
 def analyse_violent(directory):
-    p = isph_io.read_csv(os.path.join(directory, "probes.csv"))
-    g = gauges(directory)
+    p = isph_io.probes(directory)
+    g = isph_io.gauges(directory)
     peaks = {name: {"max": float(v.max()), "t_max": float(p["time"][int(np.argmax(v))])}
              for name, v in p.items() if name != "time"}
     return {"peaks": peaks, "runup_max": float(max(g["w0"].max(), g["w1"].max()) - SLOSHING["depth"]),
@@ -384,7 +362,7 @@ BORE = {"h0": 0.1512, "h1": 0.018, "x_dam": 0.3816, "length": 2.52, "fit_from": 
 
 def analyse_bore(directory, b=BORE):
     ref = stoker(b["h0"], b["h1"])
-    g = gauges(directory)
+    g = isph_io.gauges(directory)
     t = g["time"]
     level = 0.5 * (b["h1"] + ref["h2"])
     fronts = []
