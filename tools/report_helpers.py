@@ -33,6 +33,14 @@ def save(fig, path, dpi=90, bbox_inches="tight"):
     plt.close(fig)
 
 
+def write_text(path, text):
+    """Write a generated document, creating its directory."""
+    if os.path.dirname(path):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
 def status(ok):
     """The outcome of an asserted target, in every generated document: plain when met, bold when missed so that
     a miss stands out in a table."""

@@ -4,6 +4,8 @@ import os
 
 import numpy as np
 
+from report_helpers import FIGURE_STYLE, commands_block, pct, pyplot, save, sci, status, write_text
+
 from . import channel, hydrostatic, isph_io, lattice, reference, standing_wave
 from .runs import CHANNEL_RESOLUTIONS, DEFAULT_RESOLUTION
 
@@ -13,29 +15,6 @@ PERIOD_TARGET = 0.02              # |T / T_linear - 1| from the gauge at x = 0
 HYDROSTATIC_L2_TARGET = 0.01      # relative L2 error of the pressure after 10 s
 HYDROSTATIC_SPEED_TARGET = 1e-3   # max speed / sqrt(g H)
 HYDROSTATIC_DRIFT_TARGET = 0.1    # mean particle displacement / dx
-
-
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3})
-    return plt
-
-
-def _save(fig, path):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    fig.savefig(path, dpi=90, bbox_inches="tight")
-    import matplotlib.pyplot as plt
-    plt.close(fig)
-
-
-def pct(x, digits=3):
-    return f"{100.0 * x:.{digits}f}%"
-
-
-def sci(x, digits=2):
-    return f"{x:.{digits}e}"
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -77,7 +56,7 @@ def analyse(out):
 
 
 def plot_channel(case, out, res, path):
-    plt = _plt()
+    plt = pyplot(FIGURE_STYLE)
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 3.8), gridspec_kw={"width_ratios": [1.4, 1]})
     d = os.path.join(out, f"{case}_{DEFAULT_RESOLUTION}")
     yy = np.linspace(0.0, channel.L, 201)
@@ -107,14 +86,14 @@ def plot_channel(case, out, res, path):
     bx.set_ylabel("relative L2 error")
     bx.set_title("convergence")
     bx.legend(fontsize=7)
-    _save(fig, path)
+    save(fig, path)
 
 
 def plot_standing_wave(out, res, path):
-    plt = _plt()
+    plt = pyplot(FIGURE_STYLE)
     d = os.path.join(out, "standing_wave")
     t, e = standing_wave.gauge_signal(d)
-    g = isph_io.read_csv(os.path.join(d, "gauges.csv"))
+    g = isph_io.gauges(d)
     odd = 0.5 * (g["x0"] - g["x1"])
     fig, (ax, bx) = plt.subplots(2, 1, figsize=(10, 5.2), sharex=True)
     ax.plot(t, e, "-", lw=1.2, label="isph, gauge x = 0")
@@ -127,11 +106,11 @@ def plot_standing_wave(out, res, path):
     bx.set_xlabel("t (s)")
     bx.set_ylabel("first-mode amplitude (m)")
     bx.legend(fontsize=7, loc="lower left")
-    _save(fig, path)
+    save(fig, path)
 
 
 def plot_hydrostatic(out, res, path):
-    plt = _plt()
+    plt = pyplot(FIGURE_STYLE)
     d = os.path.join(out, "hydrostatic")
     files = isph_io.frame_files(d)
     last = isph_io.load_frame(files[-1])
@@ -158,49 +137,48 @@ def plot_hydrostatic(out, res, path):
     bx.set_xlabel("t (s)")
     bx.set_title("residual motion (dashed: targets)")
     bx.legend(fontsize=7)
-    _save(fig, path)
+    save(fig, path)
 
 
 # ----------------------------------------------------------------------------------------------------------------
 # The document
 
 
-def status(ok):
-    return "met" if ok else "**missed**"
-
-
-def channel_section(case, res, runs, out_rel, image_rel, lattice_factors):
-    L = []
-    n_def = DEFAULT_RESOLUTION
+def _channel_setup(case):
+    """Heading, set-up and reference of a channel flow."""
     if case == "poiseuille":
-        L += ["## Poiseuille flow (`cases/poiseuille.yaml`)", "",
-              "**Set-up** (Morris, Fox & Zhu 1997, J. Comput. Phys. 136:214-226): fluid between two fixed plates "
-              f"L = {channel.L:g} m apart (wall faces at y = 0 and y = L), periodic along x, nu = {channel.NU:g} "
-              f"m^2/s, rho = 1000 kg/m^3, no gravity, driven from rest by the body force F = {channel.FORCE:g} "
-              f"m/s^2 along x. Steady centreline speed F L^2 / (8 nu) = "
-              f"{channel.FORCE * channel.L ** 2 / (8 * channel.NU):.3g} m/s.", "",
-              "**Reference**: the series solution (Morris et al. eq. 21)", "",
-              "    v(y,t) = F/(2 nu) y (L - y) - sum_n 4 F L^2/(nu pi^3 (2n+1)^3) sin((2n+1) pi y/L) "
-              "exp(-(2n+1)^2 pi^2 nu t/L^2)", ""]
-    else:
-        L += ["## Couette flow (`cases/couette.yaml`)", "",
-              "**Set-up** (Morris et al. 1997): the same channel without body force; at t = 0 the upper plate "
-              f"(y = L) starts impulsively at v0 = {channel.V0:g} m/s along x (a moving `wall_box`, whose particles "
-              "wrap around the periodic axis), the lower plate stays fixed.", "",
-              "**Reference**: the series solution (Morris et al. eq. 22)", "",
-              "    v(y,t) = v0 y/L + sum_n 2 v0/(n pi) (-1)^n sin(n pi y/L) exp(-nu n^2 pi^2 t/L^2)", ""]
-    L += [f"Both series are summed to {reference.N_TERMS} terms (`tools/validation/reference.py`). The error is "
-          "the relative L2 norm over all fluid particles, sqrt(sum (v_x - v_ref(y_i))^2 / sum v_ref(y_i)^2), with "
-          "v_ref evaluated at each particle's own height; t = 1 s stands for the steady state (the slowest "
-          "transient has decayed to exp(-pi^2) = 5e-5 of its initial size).", "",
-          f"**Resolution**: dx = L/{n_def} (the case file), h = 1.3 dx, cubic spline kernel, period 10 dx along x, "
-          f"plates 3 layers thick; the refinement study runs the same layout at L/"
-          + ", L/".join(str(n) for n in CHANNEL_RESOLUTIONS) + " (`tools/validation/channel.py`).", "",
-          f"![{case}]({image_rel}/{case}.png)", "",
-          f"*Left: velocity profiles at dx = L/{n_def} (row means; every particle of a row has the same velocity "
-          "to round-off) against the series solution. Right: relative L2 error against resolution.*", "",
-          "| resolution | " + " | ".join(f"t = {t:g} s" for t in channel.TIMES) + " |",
-          "|---|" + "---|" * len(channel.TIMES)]
+        return ["## Poiseuille flow (`cases/poiseuille.yaml`)", "",
+                "**Set-up** (Morris, Fox & Zhu 1997, J. Comput. Phys. 136:214-226): fluid between two fixed plates "
+                f"L = {channel.L:g} m apart (wall faces at y = 0 and y = L), periodic along x, nu = {channel.NU:g} "
+                f"m^2/s, rho = 1000 kg/m^3, no gravity, driven from rest by the body force F = {channel.FORCE:g} "
+                f"m/s^2 along x. Steady centreline speed F L^2 / (8 nu) = "
+                f"{channel.FORCE * channel.L ** 2 / (8 * channel.NU):.3g} m/s.", "",
+                "**Reference**: the series solution (Morris et al. eq. 21)", "",
+                "    v(y,t) = F/(2 nu) y (L - y) - sum_n 4 F L^2/(nu pi^3 (2n+1)^3) sin((2n+1) pi y/L) "
+                "exp(-(2n+1)^2 pi^2 nu t/L^2)", ""]
+    return ["## Couette flow (`cases/couette.yaml`)", "",
+            "**Set-up** (Morris et al. 1997): the same channel without body force; at t = 0 the upper plate "
+            f"(y = L) starts impulsively at v0 = {channel.V0:g} m/s along x (a moving `wall_box`, whose particles "
+            "wrap around the periodic axis), the lower plate stays fixed.", "",
+            "**Reference**: the series solution (Morris et al. eq. 22)", "",
+            "    v(y,t) = v0 y/L + sum_n 2 v0/(n pi) (-1)^n sin(n pi y/L) exp(-nu n^2 pi^2 t/L^2)", ""]
+
+
+def _channel_errors(case, res, image_rel):
+    """How the error is measured, the figure, the table of errors and observed orders, and the target."""
+    n_def = DEFAULT_RESOLUTION
+    L = [f"Both series are summed to {reference.N_TERMS} terms (`tools/validation/reference.py`). The error is "
+         "the relative L2 norm over all fluid particles, sqrt(sum (v_x - v_ref(y_i))^2 / sum v_ref(y_i)^2), with "
+         "v_ref evaluated at each particle's own height; t = 1 s stands for the steady state (the slowest "
+         "transient has decayed to exp(-pi^2) = 5e-5 of its initial size).", "",
+         f"**Resolution**: dx = L/{n_def} (the case file), h = 1.3 dx, cubic spline kernel, period 10 dx along x, "
+         f"plates 3 layers thick; the refinement study runs the same layout at L/"
+         + ", L/".join(str(n) for n in CHANNEL_RESOLUTIONS) + " (`tools/validation/channel.py`).", "",
+         f"![{case}]({image_rel}/{case}.png)", "",
+         f"*Left: velocity profiles at dx = L/{n_def} (row means; every particle of a row has the same velocity "
+         "to round-off) against the series solution. Right: relative L2 error against resolution.*", "",
+         "| resolution | " + " | ".join(f"t = {t:g} s" for t in channel.TIMES) + " |",
+         "|---|" + "---|" * len(channel.TIMES)]
     for n in CHANNEL_RESOLUTIONS:
         mark = " (default)" if n == n_def else ""
         L.append(f"| L/{n}{mark} | " + " | ".join(pct(r["l2"]) for r in res["resolutions"][n]) + " |")
@@ -213,10 +191,16 @@ def channel_section(case, res, runs, out_rel, image_rel, lattice_factors):
     worst = max(r["l2"] for r in res["default"])
     L += ["", f"Target: relative L2 error below 1% at every time at the default resolution: largest "
           f"{pct(worst)}, {status(res['pass'])}.", ""]
+    return L
+
+
+def _channel_kernel(res, lattice_factors):
+    """The flow stays parallel; why the default kernel is not used (its lattice factor)."""
+    n_def = DEFAULT_RESOLUTION
     vy = max(r["max_vy"] for r in res["default"])
     dy = max(r["max_dy"] for r in res["default"])
-    L += [f"The flow stays parallel: at L/{n_def} the largest |v_y| is {sci(vy)} of the largest reference speed, "
-          f"and no particle moves vertically by more than {sci(dy)} dx.", ""]
+    L = [f"The flow stays parallel: at L/{n_def} the largest |v_y| is {sci(vy)} of the largest reference speed, "
+         f"and no particle moves vertically by more than {sci(dy)} dx.", ""]
     w = res["wendland"]
     L += [f"With isph's default kernel (Wendland C2, h = 1.3 dx) the errors are {pct(min(r['l2'] for r in w))} to "
           f"{pct(max(r['l2'] for r in w))}. The reason is the lattice factor c of the viscous operator "
@@ -228,10 +212,13 @@ def channel_section(case, res, runs, out_rel, image_rel, lattice_factors):
           f"{pct(1 - lattice_factors['wendland_c2'], 1)} too slow and the steady Poiseuille profile "
           f"{pct(1 / lattice_factors['wendland_c2'] - 1, 1)} too fast at every resolution. The case files therefore "
           "use the cubic spline.", ""]
-    L += ["Commands (from the repository root; `tools/validate` runs them all):", "", "```sh"]
-    L += [r.shell_command(out_rel) for r in runs if r.name.startswith(case + "_")]
-    L += ["```", ""]
     return L
+
+
+def channel_section(case, res, runs, out_rel, image_rel, lattice_factors):
+    return (_channel_setup(case) + _channel_errors(case, res, image_rel) + _channel_kernel(res, lattice_factors) +
+            commands_block("Commands (from the repository root; `tools/validate` runs them all):",
+                           [r.shell_command(out_rel) for r in runs if r.name.startswith(case + "_")]))
 
 
 def standing_wave_section(res, runs, out_rel, image_rel):
@@ -280,10 +267,8 @@ def standing_wave_section(res, runs, out_rel, image_rel):
           f"**Damping added by the scheme**: a fit of c0 + exp(-gamma t) (a cos + b sin)(omega t) to the odd-mode "
           f"signal over three periods gives gamma = {sci(sw['odd']['gamma'])} 1/s against the physical "
           f"2 nu k^2 = {sci(sw['gamma_viscous'])} 1/s: the scheme adds a damping rate of {sci(extra)} 1/s, an "
-          f"amplitude factor {three:.4f} over three periods (gamma is resolved to 1e-4 1/s by the fit).", "",
-          "Command:", "", "```sh"]
-    L += [r.shell_command(out_rel) for r in runs if r.name == "standing_wave"]
-    L += ["```", ""]
+          f"amplitude factor {three:.4f} over three periods (gamma is resolved to 1e-4 1/s by the fit).", ""]
+    L += commands_block("Command:", [r.shell_command(out_rel) for r in runs if r.name == "standing_wave"])
     return L
 
 
@@ -305,13 +290,12 @@ def hydrostatic_section(res, runs, out_rel, image_rel):
          "top particle row is held at p = 0 although it lies dx/2 below the surface, so the pressure is "
          "rho g dx/2 below hydrostatic everywhere (docs/theory.md), a relative L2 error of (dx/2) sqrt(3) / H = "
          f"{pct(res['offset'])} at this dx. That is why the case uses dx = {res['dx']:g} m: at twice the spacing "
-         f"the offset alone would be {pct(2 * res['offset'])}.", "",
-         "Command:", "", "```sh"]
-    L += [r.shell_command(out_rel) for r in runs if r.name == "hydrostatic"]
-    L += ["```", ""]
+         f"the offset alone would be {pct(2 * res['offset'])}.", ""]
+    L += commands_block("Command:", [r.shell_command(out_rel) for r in runs if r.name == "hydrostatic"])
     return L
 
 
+PAGE_HEAD = ["# Validation", "", "<!-- Written by tools/validate from its own runs; do not edit by hand. -->", ""]
 WAVES_BEGIN = "<!-- waves: begin (written by tools/validate --only waves or a full run) -->"
 WAVES_END = "<!-- waves: end -->"
 
@@ -328,33 +312,32 @@ def update_waves_block(path, waves_lines):
         else:
             text = text.rstrip("\n") + "\n\n" + block + "\n"
     else:
-        text = "\n".join(["# Validation", "",
-                           "<!-- Written by tools/validate from its own runs; do not edit by hand. -->", "",
+        text = "\n".join([*PAGE_HEAD,
                            "This page is written by `tools/validate`. Only its water-wave part has been generated "
                            "so far (`tools/validate --only waves`); `tools/validate` without `--only` runs the "
                            "channel flows, the standing wave and the hydrostatic tank too and rewrites the page.",
                            "", block, ""])
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    with open(path, "w") as fh:
-        fh.write(text)
+    write_text(path, text)
 
 
-def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs, version, waves_lines=None):
-    p, c = results["poiseuille"], results["couette"]
-    sw, hs = results["standing_wave"], results["hydrostatic"]
-    L = ["# Validation", "",
-         "<!-- Written by tools/validate from its own runs; do not edit by hand. -->", "",
-         "This page is written by `tools/validate`, which runs every validation case at its documented "
-         "resolution, compares it with its reference and writes this file and the plots in "
-         f"`docs/images/validation/`. Regenerate it with `tools/validate` (after `tools/setup`). The last run: "
-         f"isph {version}, {len(runs)} runs, {jobs} at a time with one core each (OMP_NUM_THREADS=1), " +
-         (f"{total_seconds / 60:.1f} min wall time in all." if np.isfinite(total_seconds) else
-          "its runs made by separate invocations (`--only`), their times in [Run times](#run-times)."), "",
-         "Fast versions of each case (coarse or short) are ctest tests with the label `validation` "
-         "(`tests/integration/CMakeLists.txt`, checked by `tests/integration/check_validation.py`).", "",
-         "## Summary", "",
+def _introduction(runs, total_seconds, jobs, version):
+    return PAGE_HEAD + [
+        "This page is written by `tools/validate`, which runs every validation case at its documented "
+        "resolution, compares it with its reference and writes this file and the plots in "
+        f"`docs/images/validation/`. Regenerate it with `tools/validate` (after `tools/setup`). The last run: "
+        f"isph {version}, {len(runs)} runs, {jobs} at a time with one core each (OMP_NUM_THREADS=1), " +
+        (f"{total_seconds / 60:.1f} min wall time in all." if np.isfinite(total_seconds) else
+         "its runs made by separate invocations (`--only`), their times in [Run times](#run-times)."), "",
+        "Fast versions of each case (coarse or short) are ctest tests with the label `validation` "
+        "(`tests/integration/CMakeLists.txt`, checked by `tests/integration/check_validation.py`).", ""]
+
+
+def _summary(results):
+    """The table of every measured quantity with its target and outcome."""
+    sw, f = results["standing_wave"], results["hydrostatic"]["final"]
+    L = ["## Summary", "",
          "| case | measured | target | result | |", "|---|---|---|---|---|"]
-    for name, r in (("Poiseuille", p), ("Couette", c)):
+    for name, r in (("Poiseuille", results["poiseuille"]), ("Couette", results["couette"])):
         worst = max(x["l2"] for x in r["default"])
         L.append(f"| {name} | largest relative L2 error of the profile at t = 0.0225, 0.045, 0.1125, 1 s "
                  f"(dx = L/{DEFAULT_RESOLUTION}) | < 1% | {pct(worst)} | {status(r['pass'])} |")
@@ -364,9 +347,8 @@ def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs,
                  f"reported | {min(last):.2f} to {max(last):.2f} | |")
     L.append(f"| Standing wave | period at x = 0 vs linear theory {sw['T0']:.4f} s | within 2% | "
              f"{sw['T_fit']:.4f} s ({sw['period_error'] * 100:+.2f}%) | {status(sw['pass'])} |")
-    L.append(f"| Standing wave | odd-mode amplitude, periods 1-3 (linear theory 0.1 m) | reported | "
+    L.append("| Standing wave | odd-mode amplitude, periods 1-3 (linear theory 0.1 m) | reported | "
              + ", ".join(f"{q['harmonic']:.4f}" for q in sw["odd"]["periods"]) + " m | |")
-    f = hs["final"]
     L.append(f"| Hydrostatic | pressure L2 error after 10 s | < 1% | {pct(f['l2'])} | "
              f"{status(f['l2'] < HYDROSTATIC_L2_TARGET)} |")
     L.append(f"| Hydrostatic | max speed / sqrt(g H) after 10 s | < 1e-3 | {sci(f['max_speed_ratio'])} | "
@@ -374,13 +356,11 @@ def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs,
     L.append(f"| Hydrostatic | mean particle drift / dx after 10 s | < 0.1 | {sci(f['mean_drift'])} | "
              f"{status(f['mean_drift'] < HYDROSTATIC_DRIFT_TARGET)} |")
     L.append("")
-    for case in channel.CASES:
-        L += channel_section(case, results[case], runs, out_rel, image_rel, results["lattice"])
-    L += standing_wave_section(sw, runs, out_rel, image_rel)
-    L += hydrostatic_section(hs, runs, out_rel, image_rel)
-    if waves_lines is not None:
-        L += [WAVES_BEGIN, *waves_lines, WAVES_END, ""]
-    L += ["## Run times", "", "| run | settings | wall time (s) |", "|---|---|---|"]
+    return L
+
+
+def _run_times(runs, total_seconds):
+    L = ["## Run times", "", "| run | settings | wall time (s) |", "|---|---|---|"]
     for r in runs:
         L.append(f"| {r.name} | {r.note} | {r.seconds:.1f} |")
     if np.isfinite(total_seconds):
@@ -388,6 +368,16 @@ def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs,
     else:
         L += ["", f"Sum of the run times above: {sum(r.seconds for r in runs if r.seconds is not None):.0f} s "
               "(one core each, two at a time).", ""]
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as fh:
-        fh.write("\n".join(L))
+    return L
+
+
+def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs, version, waves_lines=None):
+    L = _introduction(runs, total_seconds, jobs, version) + _summary(results)
+    for case in channel.CASES:
+        L += channel_section(case, results[case], runs, out_rel, image_rel, results["lattice"])
+    L += standing_wave_section(results["standing_wave"], runs, out_rel, image_rel)
+    L += hydrostatic_section(results["hydrostatic"], runs, out_rel, image_rel)
+    if waves_lines is not None:
+        L += [WAVES_BEGIN, *waves_lines, WAVES_END, ""]
+    L += _run_times(runs, total_seconds)
+    write_text(path, "\n".join(L))

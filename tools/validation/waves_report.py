@@ -1,37 +1,22 @@
 """Plots and docs/validation.md sections of the water-wave cases (measures in tools/validation/waves.py). Every
-number in the text is computed from the run outputs or the case set-up."""
+number in the text is computed from the run outputs or the case set-up. One function per figure and one per
+section of the document."""
 import os
 
 import numpy as np
 
+from report_helpers import FIGURE_STYLE, commands_block, pyplot, save, status
+
 from . import isph_io, waves
 
-
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3})
-    return plt
+# ---------------------------------------------------------------------------------------------------------------
+# Plots
 
 
-def _save(fig, path):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    fig.savefig(path, dpi=90, bbox_inches="tight")
-    import matplotlib.pyplot as plt
-    plt.close(fig)
-
-
-def status(ok):
-    return "**met**" if ok else "**missed**"
-
-
-def plot_all(out, r, image_dir):
-    plt = _plt()
+def plot_wavemaker(plt, out, r, image_dir):
+    """Elevation at the gauges, with the target regular wave (H, T; phase from the fit) in the window."""
     w = waves.WAVEMAKER
-    # Wavemaker: elevation at the gauges, with the target regular wave (H, T; phase from the fit) in the window.
-    d = os.path.join(out, "wavemaker")
-    g = waves.gauges(d)
+    g = isph_io.gauges(os.path.join(out, "wavemaker"))
     names = ["g0", *w["gauges"]]
     fig, axes = plt.subplots(len(names), 1, figsize=(9, 1.8 * len(names)), sharex=True)
     for ax, name in zip(axes, names):
@@ -53,12 +38,14 @@ def plot_all(out, r, image_dir):
         ax.set_ylabel("eta (m)")
     axes[1].legend(loc="upper left", fontsize=7)
     axes[-1].set_xlabel("t (s)")
-    _save(fig, os.path.join(image_dir, "wavemaker.png"))
+    save(fig, os.path.join(image_dir, "wavemaker.png"))
 
-    # Solitary wave: gauges, shape at s3, runup.
+
+def plot_solitary(plt, out, r, image_dir):
+    """Gauges, the shape at s3, the runup."""
     s = r["solitary_slope"]
     d = os.path.join(out, "solitary_slope")
-    g = waves.gauges(d)
+    g = isph_io.gauges(d)
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.3))
     for name in ("s1", "s2", "s3", "s4", "s5"):
         axes[0].plot(g["time"], g[name] - s["d"], lw=0.8, label=name)
@@ -76,11 +63,13 @@ def plot_all(out, r, image_dir):
     axes[2].axhline(s["synolakis_nonbreaking"], color="g", ls=":", label="Synolakis, non-breaking law")
     axes[2].set_xlabel("t (s)"), axes[2].set_ylabel("R / d"), axes[2].legend(fontsize=7)
     axes[2].set_title("runup on the 1:19.85 beach")
-    _save(fig, os.path.join(image_dir, "solitary_slope.png"))
+    save(fig, os.path.join(image_dir, "solitary_slope.png"))
 
-    # Sloshing: the odd-mode signal and the fitted free decay.
+
+def plot_sloshing(plt, out, r, image_dir):
+    """The odd-mode signal and the fitted free decay."""
     sl = r["sloshing"]
-    g = waves.gauges(os.path.join(out, "sloshing"))
+    g = isph_io.gauges(os.path.join(out, "sloshing"))
     odd = 0.5 * (g["w0"] - g["w1"])
     t = g["time"]
     fig, ax = plt.subplots(figsize=(9, 3))
@@ -91,12 +80,14 @@ def plot_all(out, r, image_dir):
     ax.set_xlabel("t (s)"), ax.set_ylabel("eta (m)"), ax.legend(fontsize=7, loc="lower left")
     ax.set_title(f"sloshing: free decay at omega = {sl['omega']:.4f} rad/s; theory omega_1 = {sl['omega1']:.4f} "
                  f"rad/s ({100 * sl['error']:+.2f}%)", fontsize=9)
-    _save(fig, os.path.join(image_dir, "sloshing.png"))
+    save(fig, os.path.join(image_dir, "sloshing.png"))
 
-    # Violent sloshing: pressures and wall elevations.
+
+def plot_violent(plt, out, r, image_dir):
+    """Pressures and wall elevations."""
     v = os.path.join(out, "sloshing_violent")
-    p = isph_io.read_csv(os.path.join(v, "probes.csv"))
-    g = waves.gauges(v)
+    p = isph_io.probes(v)
+    g = isph_io.gauges(v)
     fig, axes = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
     for name in p:
         if name != "time":
@@ -106,9 +97,11 @@ def plot_all(out, r, image_dir):
     for name in ("w0", "w1"):
         axes[1].plot(g["time"], g[name], lw=0.8, label=name)
     axes[1].set_ylabel("surface height at the wall (m)"), axes[1].set_xlabel("t (s)"), axes[1].legend(fontsize=7)
-    _save(fig, os.path.join(image_dir, "sloshing_violent.png"))
+    save(fig, os.path.join(image_dir, "sloshing_violent.png"))
 
-    # Bore: front position.
+
+def plot_bore(plt, out, r, image_dir):
+    """The front position against Stoker's bore."""
     bo = r["bore"]
     fr = bo["fronts"]
     fig, ax = plt.subplots(figsize=(6, 3.5))
@@ -117,18 +110,29 @@ def plot_all(out, r, image_dir):
     ax.plot(tt, waves.BORE["x_dam"] + bo["stoker"]["S"] * tt, "r--",
             label=f"Stoker: x_dam + S t, S = {bo['stoker']['S']:.3f} m/s")
     ax.set_xlabel("t (s)"), ax.set_ylabel("bore front x (m)"), ax.legend(fontsize=7)
-    _save(fig, os.path.join(image_dir, "bore.png"))
+    save(fig, os.path.join(image_dir, "bore.png"))
 
 
-def _command(runs, out, name):
-    return [r.shell_command(out) for r in runs if r.name == name]
+def plot_all(out, r, image_dir):
+    plt = pyplot(FIGURE_STYLE)
+    for plot in (plot_wavemaker, plot_solitary, plot_sloshing, plot_violent, plot_bore):
+        plot(plt, out, r, image_dir)
 
 
-def section(r, runs, out, image_rel):
-    wm, so, sl, vi, bo = (r[k] for k in waves.CASES)
-    tp = r["tank_penetration"]
+# ---------------------------------------------------------------------------------------------------------------
+# The document
+
+
+def _run_time(runs, out, name, *more):
+    """The run's time and the commands of the run `name` (and of the runs `more`)."""
+    seconds = next((x.seconds for x in runs if x.name == name), float("nan"))
+    return commands_block(f"Run time: {seconds:.0f} s on one core. Command:",
+                          [x.shell_command(out) for n in (name, *more) for x in runs if x.name == n])
+
+
+def summary_section(r):
+    wm, so, sl, bo = r["wavemaker"], r["solitary_slope"], r["sloshing"], r["bore"]
     w = waves.WAVEMAKER
-    secs = {x.name: x.seconds for x in runs}
     L = ["## Water waves: summary", "",
          "| case | measured | target | result | |", "|---|---|---|---|---|"]
     for name, q in wm["gauges"].items():
@@ -144,23 +148,40 @@ def section(r, runs, out, image_rel):
     L.append(f"| Bore | front speed ({waves.BORE['fit_from']}-{waves.BORE['fit_to']} m) vs Stoker S = "
              f"{bo['stoker']['S']:.3f} m/s | reported | {bo['speed']:.3f} m/s ({100 * bo['speed_error']:+.1f}%) | |")
     L.append("")
+    return L
 
-    # Wavemaker
-    L += ["## Piston wavemaker (`cases/wavemaker.yaml`)", "",
-          f"**Set-up**: a flume of still depth h = {w['depth']} m, a piston paddle (face at x = 0) driven by "
-          f"Biesel's transfer function for H = {w['height']} m, T = {w['period']} s: k = {wm['k']:.4f} 1/m "
-          f"(wavelength {wm['wavelength']:.3f} m, kh = {wm['k'] * w['depth']:.3f}), stroke S = {wm['stroke']:.4f} m, "
-          "ramped up over two periods. A 1:8 beach from x = 9 m (the same `wall_polyline` as the floor) absorbs "
-          "the waves. dx = 1/60 m (30 particles per depth, 3 per wave height).", "",
-          "**Reference**: the target height and period. The measured H is the mean crest-to-trough height of the "
-          "waves between successive zero up-crossings and between successive zero down-crossings in a window of "
-          "three periods that starts one period after the front of the full-height wave train (the end of the "
-          "ramp, travelling at the linear group speed) reached the gauge; T is their mean zero-crossing period.",
-          "", f"![wavemaker]({image_rel}/wavemaker.png)", "",
-          "*Surface elevation at the gauges; grey: the analysis window, with the target regular wave (H = 0.05 m, "
-          "T = 1.2 s, phase and mean level from a least-squares fit).*", "",
-          "| gauge | x (m) | wavelengths | H (m) | vs target | first-harmonic H (m) | T (s) | vs target | mean level (m) |",
-          "|---|---|---|---|---|---|---|---|---|"]
+
+def _beach_wall(pe, tank_penetration):
+    """The paragraph on fluid particles that sink into a sloping beach wall (pe: waves.beach_penetration)."""
+    return [f"**Particles in the beach wall**: the deepest any fluid particle centre gets below the floor/beach line "
+            f"is {pe['depth']:.2f} dx (at t = {pe['time']:.2f} s, x = {pe['x'][0]:.2f} m; the first wall layer lies "
+            "0.5 dx below the line, the third at 2.5 dx). Beyond 0.5 dx a particle has slipped between two particles "
+            "of the first wall layer. It happens near the shoreline, where a film of surface particles (p = 0) lies "
+            "on the slope; the likely mechanism is that such a particle is held off the wall by the collision model "
+            "alone, which acts pair by pair and lets a particle through the gap between two wall particles whose "
+            "lattice is not aligned with the fluid's (on the flat tank walls of the bore and the violent sloshing "
+            f"the deepest centre is {-max(tank_penetration.values()):.2f} dx inside the face). No particle goes "
+            "through the whole wall (the ctest checks that), but this is a defect of the wall treatment on sloping "
+            "walls, left for a fix in the wall/collision model.", ""]
+
+
+def wavemaker_section(r, runs, out, image_rel):
+    wm, w = r["wavemaker"], waves.WAVEMAKER
+    L = ["## Piston wavemaker (`cases/wavemaker.yaml`)", "",
+         f"**Set-up**: a flume of still depth h = {w['depth']} m, a piston paddle (face at x = 0) driven by "
+         f"Biesel's transfer function for H = {w['height']} m, T = {w['period']} s: k = {wm['k']:.4f} 1/m "
+         f"(wavelength {wm['wavelength']:.3f} m, kh = {wm['k'] * w['depth']:.3f}), stroke S = {wm['stroke']:.4f} m, "
+         "ramped up over two periods. A 1:8 beach from x = 9 m (the same `wall_polyline` as the floor) absorbs "
+         "the waves. dx = 1/60 m (30 particles per depth, 3 per wave height).", "",
+         "**Reference**: the target height and period. The measured H is the mean crest-to-trough height of the "
+         "waves between successive zero up-crossings and between successive zero down-crossings in a window of "
+         "three periods that starts one period after the front of the full-height wave train (the end of the "
+         "ramp, travelling at the linear group speed) reached the gauge; T is their mean zero-crossing period.",
+         "", f"![wavemaker]({image_rel}/wavemaker.png)", "",
+         "*Surface elevation at the gauges; grey: the analysis window, with the target regular wave (H = 0.05 m, "
+         "T = 1.2 s, phase and mean level from a least-squares fit).*", "",
+         "| gauge | x (m) | wavelengths | H (m) | vs target | first-harmonic H (m) | T (s) | vs target | mean level (m) |",
+         "|---|---|---|---|---|---|---|---|---|"]
     nr = wm["near"]
     L.append(f"| {nr['name']} (near field) | {nr['x']} | {nr['x'] / wm['wavelength']:.2f} | {nr['H']:.4f} | "
              f"{100 * (nr['H'] / w['height'] - 1):+.1f}% | | {nr['T']:.3f} | {100 * (nr['T'] / w['period'] - 1):+.1f}% | |")
@@ -186,127 +207,117 @@ def section(r, runs, out, image_rel):
           f"only {100 * (fine['gauges']['g2']['H'] - wm['gauges']['g2']['H']) / w['height']:.1f}% of H at g2, so "
           "the target would need a much finer spacing (10 or more particles per wave height, some 10^5 particles "
           "and more than an hour of computing), or a less dissipative treatment of the free surface; a few-minute "
-          "run cannot meet it. The case was not tuned to meet it.", "",
-          ]
-    pe = wm["penetration"]
-    L += [f"**Particles in the beach wall**: the deepest any fluid particle centre gets below the floor/beach line "
-          f"is {pe['depth']:.2f} dx (at t = {pe['time']:.2f} s, x = {pe['x'][0]:.2f} m; the first wall layer lies "
-          "0.5 dx below the line, the third at 2.5 dx). Beyond 0.5 dx a particle has slipped between two particles "
-          "of the first wall layer. It happens near the shoreline, where a film of surface particles (p = 0) lies "
-          "on the slope; the likely mechanism is that such a particle is held off the wall by the collision model "
-          "alone, which acts pair by pair and lets a particle through the gap between two wall particles whose "
-          "lattice is not aligned with the fluid's (on the flat tank walls of the bore and the violent sloshing "
-          f"the deepest centre is {-max(tp.values()):.2f} dx inside the face). No particle goes through the whole wall (the ctest checks that), but this "
-          "is a defect of the wall treatment on sloping walls, left for a fix in the wall/collision model.", ""]
-    L += [f"Run time: {secs.get('wavemaker', float('nan')):.0f} s on one core. Command:", "", "```sh",
-          *_command(runs, out, "wavemaker"), *_command(runs, out, "wavemaker_fine"), "```", ""]
+          "run cannot meet it. The case was not tuned to meet it.", ""]
+    L += _beach_wall(wm["penetration"], r["tank_penetration"])
+    return L + _run_time(runs, out, "wavemaker", "wavemaker_fine")
 
-    # Solitary
-    L += ["## Solitary wave on a 1:19.85 beach (`cases/solitary_slope.yaml`)", "",
-          f"**Set-up**: depth d = {so['d']} m, H = {so['H']} m (H/d = {so['H'] / so['d']:.2f}), Goring's paddle; "
-          "toe of the 1:19.85 beach at x = 5 m; gauges s1, s2, s3 at x = 2, 3, 4 m on the flat bed, s4 and s5 over "
-          "the slope (x = 6, 7.5 m). dx = 0.01 m (20 particles per depth, 2 per wave height). Another height: "
-          "`--set geometry.0.motion.wave_height=0.04` (H/d = 0.2); the analysis reads H from `config.yaml`.", "",
-          "**Reference**: the wave speed c = sqrt(g (d + H)) and the profile H sech^2(K (x - c t)), K = sqrt(3 H / "
-          "(4 d^3)), i.e. at a fixed gauge H sech^2(K c (t - t_crest)). Runup: Synolakis (1987, J. Fluid Mech. "
-          "185:523-545) gives R/d = 2.831 sqrt(cot beta) (H/d)^(5/4) for non-breaking waves and the empirical "
-          "R/d = 1.109 (H/d)^0.582 for waves that break on the slope; by his experiments, waves higher than about "
-          "H/d = 0.045 break on this slope, so the breaking law is the one that applies at H/d = 0.1.", "",
-          f"![solitary]({image_rel}/solitary_slope.png)", "",
-          "*Left: elevation at the gauges. Centre: the wave at s3 (x = 4 m) against sech^2. Right: runup R(t) (the "
-          "highest fluid particle in contact with the beach, isolated splash particles excluded) against the two "
-          "laws of Synolakis.*", "",
-          "| measure | isph | reference | difference |", "|---|---|---|---|",
-          f"| speed from the crest times at s1..s3 (m/s) | {so['speed']:.4f} | {so['c_theory']:.4f} | "
-          f"{100 * so['speed_error']:+.1f}% |",
-          f"| crest height at s3 (m) | {so['crest_height']:.4f} | {so['H']:.4f} | "
-          f"{100 * (so['crest_height'] / so['H'] - 1):+.1f}% |",
-          f"| width at half height at s3 (s) | {so['width']:.3f} | {so['width_theory']:.3f} | "
-          f"{100 * (so['width'] / so['width_theory'] - 1):+.1f}% |",
-          f"| rms deviation from H sech^2 for K c abs(t - t_crest) < 2, / H | {so['shape_rms']:.3f} | 0 | |",
-          f"| max runup R/d (at t = {so['R_max_t']:.2f} s) | {so['R_over_d']:.3f} | breaking law "
-          f"{so['synolakis_breaking']:.3f}, non-breaking law {so['synolakis_nonbreaking']:.3f} | |", "",
-          "No target is asserted for this case; the numbers above are what the run gives. The speed matches "
-          "sqrt(g (d + H)); the measured wave is a little lower and narrower than the sech^2 profile. The runup "
-          f"is {100 * (so['R_over_d'] / so['synolakis_breaking'] - 1):+.0f}% off the breaking-wave law. It is read "
-          "from particle centres (uncertain by about dx/2 = 0.025 d), and at 2 particles per wave height the "
-          "uprush on the slope is a film one or two particles thick, so the runup is the least resolved number of "
-          "this case; the time history R(t) shows it.", "",
-          ]
-    pe = so["penetration"]
-    L += [f"**Particles in the beach wall**: the deepest any fluid particle centre gets below the floor/beach line "
-          f"is {pe['depth']:.2f} dx (at t = {pe['time']:.2f} s, x = {pe['x'][0]:.2f} m; the first wall layer lies "
-          "0.5 dx below the line, the third at 2.5 dx). Beyond 0.5 dx a particle has slipped between two particles "
-          "of the first wall layer. It happens near the shoreline, where a film of surface particles (p = 0) lies "
-          "on the slope; the likely mechanism is that such a particle is held off the wall by the collision model "
-          "alone, which acts pair by pair and lets a particle through the gap between two wall particles whose "
-          "lattice is not aligned with the fluid's (on the flat tank walls of the bore and the violent sloshing "
-          f"the deepest centre is {-max(tp.values()):.2f} dx inside the face). No particle goes through the whole wall (the ctest checks that), but this "
-          "is a defect of the wall treatment on sloping walls, left for a fix in the wall/collision model.", ""]
-    L += [f"Run time: {secs.get('solitary_slope', float('nan')):.0f} s on one core. Command:", "", "```sh",
-          *_command(runs, out, "solitary_slope"), "```", ""]
 
-    # Sloshing
-    L += ["## Sloshing, free decay (`cases/sloshing.yaml`)", "",
-          f"**Set-up**: tank L = {waves.SLOSHING['length']} m, fill h = {waves.SLOSHING['depth']} m, swayed by "
-          f"x = 3 mm sin(omega t) at omega = 0.95 omega_1 for five periods (stopped at t = {waves.SLOSHING['stop']} s, "
-          "fading out over one period), then at rest. dx = "
-          f"{1000 * isph_io.config_number(os.path.join(out, 'sloshing'), 'particle_spacing'):.2f} mm. Gauges w0, w1 "
-          "in the tank's frame, 1 cm from the end walls.", "",
-          f"**Reference**: omega_1^2 = g (pi/L) tanh(pi h/L), omega_1 = {sl['omega1']:.4f} rad/s (T_1 = "
-          f"{2 * np.pi / sl['omega1']:.4f} s); the next anti-symmetric mode has omega_3 = {sl['omega3']:.3f} rad/s.",
-          "", f"![sloshing]({image_rel}/sloshing.png)", "",
-          f"Free decay from t = {sl['window'][0]:.2f} s to {sl['window'][1]:.1f} s ({sl['n_periods']:.1f} periods), "
-          "signal (eta(w0) - eta(w1))/2:", "",
-          "| measure | omega (rad/s) | vs omega_1 |", "|---|---|---|",
-          f"| least-squares fit c0 + exp(-gamma t)(a cos + b sin)(omega t) (asserted) | {sl['omega']:.4f} | "
-          f"{100 * sl['error']:+.2f}% |",
-          f"| zero crossings | {sl['omega_cross']:.4f} | {100 * sl['error_cross']:+.2f}% |", "",
-          f"Damping rate of the fit gamma = {sl['gamma']:.3f} 1/s; amplitude at the start of the decay "
-          f"{sl['amplitude']:.4f} m. Target: natural frequency within 2% of omega_1: "
-          f"{100 * sl['error']:+.2f}%, {status(sl['pass'])}.", "",
-          f"Run time: {secs.get('sloshing', float('nan')):.0f} s on one core. Command:", "", "```sh",
-          *_command(runs, out, "sloshing"), "```", ""]
+def solitary_section(r, runs, out, image_rel):
+    so = r["solitary_slope"]
+    L = ["## Solitary wave on a 1:19.85 beach (`cases/solitary_slope.yaml`)", "",
+         f"**Set-up**: depth d = {so['d']} m, H = {so['H']} m (H/d = {so['H'] / so['d']:.2f}), Goring's paddle; "
+         "toe of the 1:19.85 beach at x = 5 m; gauges s1, s2, s3 at x = 2, 3, 4 m on the flat bed, s4 and s5 over "
+         "the slope (x = 6, 7.5 m). dx = 0.01 m (20 particles per depth, 2 per wave height). Another height: "
+         "`--set geometry.0.motion.wave_height=0.04` (H/d = 0.2); the analysis reads H from `config.yaml`.", "",
+         "**Reference**: the wave speed c = sqrt(g (d + H)) and the profile H sech^2(K (x - c t)), K = sqrt(3 H / "
+         "(4 d^3)), i.e. at a fixed gauge H sech^2(K c (t - t_crest)). Runup: Synolakis (1987, J. Fluid Mech. "
+         "185:523-545) gives R/d = 2.831 sqrt(cot beta) (H/d)^(5/4) for non-breaking waves and the empirical "
+         "R/d = 1.109 (H/d)^0.582 for waves that break on the slope; by his experiments, waves higher than about "
+         "H/d = 0.045 break on this slope, so the breaking law is the one that applies at H/d = 0.1.", "",
+         f"![solitary]({image_rel}/solitary_slope.png)", "",
+         "*Left: elevation at the gauges. Centre: the wave at s3 (x = 4 m) against sech^2. Right: runup R(t) (the "
+         "highest fluid particle in contact with the beach, isolated splash particles excluded) against the two "
+         "laws of Synolakis.*", "",
+         "| measure | isph | reference | difference |", "|---|---|---|---|",
+         f"| speed from the crest times at s1..s3 (m/s) | {so['speed']:.4f} | {so['c_theory']:.4f} | "
+         f"{100 * so['speed_error']:+.1f}% |",
+         f"| crest height at s3 (m) | {so['crest_height']:.4f} | {so['H']:.4f} | "
+         f"{100 * (so['crest_height'] / so['H'] - 1):+.1f}% |",
+         f"| width at half height at s3 (s) | {so['width']:.3f} | {so['width_theory']:.3f} | "
+         f"{100 * (so['width'] / so['width_theory'] - 1):+.1f}% |",
+         f"| rms deviation from H sech^2 for K c abs(t - t_crest) < 2, / H | {so['shape_rms']:.3f} | 0 | |",
+         f"| max runup R/d (at t = {so['R_max_t']:.2f} s) | {so['R_over_d']:.3f} | breaking law "
+         f"{so['synolakis_breaking']:.3f}, non-breaking law {so['synolakis_nonbreaking']:.3f} | |", "",
+         "No target is asserted for this case; the numbers above are what the run gives. The speed matches "
+         "sqrt(g (d + H)); the measured wave is a little lower and narrower than the sech^2 profile. The runup "
+         f"is {100 * (so['R_over_d'] / so['synolakis_breaking'] - 1):+.0f}% off the breaking-wave law. It is read "
+         "from particle centres (uncertain by about dx/2 = 0.025 d), and at 2 particles per wave height the "
+         "uprush on the slope is a film one or two particles thick, so the runup is the least resolved number of "
+         "this case; the time history R(t) shows it.", ""]
+    L += _beach_wall(so["penetration"], r["tank_penetration"])
+    return L + _run_time(runs, out, "solitary_slope")
 
-    # Violent
-    L += ["## Violent sloshing at resonance (`cases/sloshing_violent.yaml`)", "",
-          f"**Set-up**: the same tank closed by a lid at 0.6 m, swayed at omega_1 = {vi['omega1']:.4f} rad/s with "
-          "amplitude 30 mm (3% of L). dx = 10 mm. Pressure probes on the left wall at 0.05, 0.15 and 0.3 m and on "
-          "the lid 5 cm from the left wall, all in the tank's frame.", "",
-          "**Reference**: none analytic; the run shows the growth to breaking and the wall impacts.", "",
-          f"![violent sloshing]({image_rel}/sloshing_violent.png)", "",
-          "| probe | peak pressure (Pa) | at t (s) |", "|---|---|---|"]
+
+def sloshing_section(r, runs, out, image_rel):
+    sl = r["sloshing"]
+    L = ["## Sloshing, free decay (`cases/sloshing.yaml`)", "",
+         f"**Set-up**: tank L = {waves.SLOSHING['length']} m, fill h = {waves.SLOSHING['depth']} m, swayed by "
+         f"x = 3 mm sin(omega t) at omega = 0.95 omega_1 for five periods (stopped at t = {waves.SLOSHING['stop']} s, "
+         "fading out over one period), then at rest. dx = "
+         f"{1000 * isph_io.config_number(os.path.join(out, 'sloshing'), 'particle_spacing'):.2f} mm. Gauges w0, w1 "
+         "in the tank's frame, 1 cm from the end walls.", "",
+         f"**Reference**: omega_1^2 = g (pi/L) tanh(pi h/L), omega_1 = {sl['omega1']:.4f} rad/s (T_1 = "
+         f"{2 * np.pi / sl['omega1']:.4f} s); the next anti-symmetric mode has omega_3 = {sl['omega3']:.3f} rad/s.",
+         "", f"![sloshing]({image_rel}/sloshing.png)", "",
+         f"Free decay from t = {sl['window'][0]:.2f} s to {sl['window'][1]:.1f} s ({sl['n_periods']:.1f} periods), "
+         "signal (eta(w0) - eta(w1))/2:", "",
+         "| measure | omega (rad/s) | vs omega_1 |", "|---|---|---|",
+         f"| least-squares fit c0 + exp(-gamma t)(a cos + b sin)(omega t) (asserted) | {sl['omega']:.4f} | "
+         f"{100 * sl['error']:+.2f}% |",
+         f"| zero crossings | {sl['omega_cross']:.4f} | {100 * sl['error_cross']:+.2f}% |", "",
+         f"Damping rate of the fit gamma = {sl['gamma']:.3f} 1/s; amplitude at the start of the decay "
+         f"{sl['amplitude']:.4f} m. Target: natural frequency within 2% of omega_1: "
+         f"{100 * sl['error']:+.2f}%, {status(sl['pass'])}.", ""]
+    return L + _run_time(runs, out, "sloshing")
+
+
+def violent_section(r, runs, out, image_rel):
+    vi = r["sloshing_violent"]
+    L = ["## Violent sloshing at resonance (`cases/sloshing_violent.yaml`)", "",
+         f"**Set-up**: the same tank closed by a lid at 0.6 m, swayed at omega_1 = {vi['omega1']:.4f} rad/s with "
+         "amplitude 30 mm (3% of L). dx = 10 mm. Pressure probes on the left wall at 0.05, 0.15 and 0.3 m and on "
+         "the lid 5 cm from the left wall, all in the tank's frame.", "",
+         "**Reference**: none analytic; the run shows the growth to breaking and the wall impacts.", "",
+         f"![violent sloshing]({image_rel}/sloshing_violent.png)", "",
+         "| probe | peak pressure (Pa) | at t (s) |", "|---|---|---|"]
     for name, q in vi["peaks"].items():
         L.append(f"| {name} | {q['max']:.0f} | {q['t_max']:.3f} |")
     L += ["", f"Highest surface at a wall gauge: {vi['runup_max']:.3f} m above the still level (the lid is 0.3 m "
-          "above it: the water reaches the lid at both walls).", "",
-          f"Run time: {secs.get('sloshing_violent', float('nan')):.0f} s on one core. Command:", "", "```sh",
-          *_command(runs, out, "sloshing_violent"), "```", ""]
+          "above it: the water reaches the lid at both walls).", ""]
+    return L + _run_time(runs, out, "sloshing_violent")
 
-    # Bore
+
+def bore_section(r, runs, out, image_rel):
+    bo = r["bore"]
     st = bo["stoker"]
-    L += ["## Dam break onto a wet bed: bore (`cases/bore.yaml`)", "",
-          f"**Set-up**: a column h0 = {waves.BORE['h0']} m high, {waves.BORE['x_dam']} m long, released onto a "
-          f"bed of h1 = {waves.BORE['h1']} m still water in a tank {waves.BORE['length']} m long (Janosi et al. "
-          "2004). dx = 3.6 mm (5 layers in the bed). Gauges every 0.1 m from x = 0.5 m; the front passes a gauge "
-          f"when its elevation first exceeds (h1 + h2)/2 = {bo['level']:.4f} m.", "",
-          f"**Reference**: Stoker's shallow-water solution: h2 = {st['h2']:.4f} m, u2 = {st['u2']:.3f} m/s, bore "
-          f"speed S = {st['S']:.3f} m/s. It holds once the vertical release has become a shallow flow and while "
-          "the rarefaction reflected from the back wall (which leaves it at t = "
-          f"{bo['t_reflected_start']:.2f} s) has not overtaken the bore.", "",
-          f"![bore]({image_rel}/bore.png)", "",
-          "| x (m) | front arrival t (s) | x - (x_dam + S t) (m) |", "|---|---|---|"]
+    L = ["## Dam break onto a wet bed: bore (`cases/bore.yaml`)", "",
+         f"**Set-up**: a column h0 = {waves.BORE['h0']} m high, {waves.BORE['x_dam']} m long, released onto a "
+         f"bed of h1 = {waves.BORE['h1']} m still water in a tank {waves.BORE['length']} m long (Janosi et al. "
+         "2004). dx = 3.6 mm (5 layers in the bed). Gauges every 0.1 m from x = 0.5 m; the front passes a gauge "
+         f"when its elevation first exceeds (h1 + h2)/2 = {bo['level']:.4f} m.", "",
+         f"**Reference**: Stoker's shallow-water solution: h2 = {st['h2']:.4f} m, u2 = {st['u2']:.3f} m/s, bore "
+         f"speed S = {st['S']:.3f} m/s. It holds once the vertical release has become a shallow flow and while "
+         "the rarefaction reflected from the back wall (which leaves it at t = "
+         f"{bo['t_reflected_start']:.2f} s) has not overtaken the bore.", "",
+         f"![bore]({image_rel}/bore.png)", "",
+         "| x (m) | front arrival t (s) | x - (x_dam + S t) (m) |", "|---|---|---|"]
     for (x, t), lag in zip(bo["fronts"], bo["lag"]):
         L.append(f"| {x:.2f} | {t:.3f} | {lag:+.3f} |")
     L += ["", f"Front speed fitted between x = {waves.BORE['fit_from']} and {waves.BORE['fit_to']} m: "
           f"{bo['speed']:.3f} m/s against S = {st['S']:.3f} m/s ({100 * bo['speed_error']:+.1f}%). No target is "
-          "asserted.", "",
-          f"Run time: {secs.get('bore', float('nan')):.0f} s on one core. Command:", "", "```sh",
-          *_command(runs, out, "bore"), "```", ""]
+          "asserted.", ""]
+    return L + _run_time(runs, out, "bore")
+
+
+def section(r, runs, out, image_rel):
+    """The water-wave part of docs/validation.md (tools/validate puts it between report.WAVES_BEGIN and
+    report.WAVES_END)."""
+    L = summary_section(r)
+    for part in (wavemaker_section, solitary_section, sloshing_section, violent_section, bore_section):
+        L += part(r, runs, out, image_rel)
     L += shifting_section(shifting_results(out), runs, out)
-    L += ["Commands of the shifting study:", "", "```sh"]
-    L += [x.shell_command(out) for x in runs if x.name.startswith("shifting_")]
-    L += ["```", ""]
+    L += commands_block("Commands of the shifting study:",
+                        [x.shell_command(out) for x in runs if x.name.startswith("shifting_")])
     L += ["Fast mechanism checks of these cases (paddle and tank motion, particle count, no particle through a "
           "wall, shifting) are ctest tests with the labels `validation` and `waves` "
           "(`tests/integration/waves.cmake`, `tests/integration/check_waves.py`).", ""]
