@@ -349,8 +349,8 @@ def shifting_results(out):
     return r
 
 
-def shifting_section(s, runs, out):
-    off, on = s["off"], s["on"]
+def _shifting_order(off, on):
+    """The particle-order measures with shifting off and on."""
     L = ["## Particle shifting: measured effect (`shifting.*`)", "",
          "Each flow is run twice, with shifting off and on (`shifting.enabled`; coefficient A = 2, cap 0.1 dx, "
          "tensile term R = 0.2, the defaults), everything else as in the case; for the bore and the violent "
@@ -370,50 +370,66 @@ def shifting_section(s, runs, out):
             L.append(f"| {label} | t = {a['time']:.2f} s | {name} | {fmt.format(a[m])} | {fmt.format(b[m])} |")
     for label, key in (("bore", "bore_area"), ("violent sloshing", "violent_area")):
         L.append(f"| {label} | last / first | area of the 2 dx cells holding fluid | {off[key]:.3f} | {on[key]:.3f} |")
+    return L
+
+
+def _shifting_effects(off, on):
+    """What shifting changes in the validations and the measured results."""
     so, sn = off["standing"], on["standing"]
     ho, hn = off["hydrostatic"], on["hydrostatic"]
     bo, bn = off["bore"], on["bore"]
-    L += ["", "Effect on the validations and on the measured results:", "",
-          "| flow | measure | shifting off | shifting on | target |", "|---|---|---|---|---|",
-          f"| standing wave, dx = 0.02 m (the ctest `standing_wave_coarse`) | period vs linear theory | "
-          f"{100 * so['error']:+.2f}% | {100 * sn['error']:+.2f}% | within 2% |",
-          f"| standing wave, dx = 0.02 m | odd-mode amplitude, periods 1-3 (m) | "
-          + ", ".join(f"{x:.4f}" for x in so["odd_amplitudes"]) + " | "
-          + ", ".join(f"{x:.4f}" for x in sn["odd_amplitudes"]) + " | (0.1 m initially) |",
-          f"| standing wave, dx = 0.02 m | fitted amplitude decay rate gamma (1/s; < 0: growth) | "
-          f"{so['gamma']:+.4f} | {sn['gamma']:+.4f} | physical 2 nu k^2 = 2e-5 |",
-          f"| hydrostatic, 10 s (the ctest `hydrostatic_10s_narrow`) | pressure L2 error | {100 * ho['l2']:.3f}% | "
-          f"{100 * hn['l2']:.3f}% | < 1% |",
-          f"| hydrostatic, 10 s | max speed / sqrt(g H) | {ho['max_speed_ratio']:.2e} | {hn['max_speed_ratio']:.2e} | "
-          "< 1e-3 |",
-          f"| hydrostatic, 10 s | mean drift / dx | {ho['mean_drift']:.2e} | {hn['mean_drift']:.2e} | < 0.1 |",
-          f"| bore | front speed vs Stoker S = {bo['stoker']['S']:.3f} m/s | {100 * bo['speed_error']:+.1f}% | "
-          f"{100 * bn['speed_error']:+.1f}% | reported |"]
+    L = ["", "Effect on the validations and on the measured results:", "",
+         "| flow | measure | shifting off | shifting on | target |", "|---|---|---|---|---|",
+         f"| standing wave, dx = 0.02 m (the ctest `standing_wave_coarse`) | period vs linear theory | "
+         f"{100 * so['error']:+.2f}% | {100 * sn['error']:+.2f}% | within 2% |",
+         f"| standing wave, dx = 0.02 m | odd-mode amplitude, periods 1-3 (m) | "
+         + ", ".join(f"{x:.4f}" for x in so["odd_amplitudes"]) + " | "
+         + ", ".join(f"{x:.4f}" for x in sn["odd_amplitudes"]) + " | (0.1 m initially) |",
+         f"| standing wave, dx = 0.02 m | fitted amplitude decay rate gamma (1/s; < 0: growth) | "
+         f"{so['gamma']:+.4f} | {sn['gamma']:+.4f} | physical 2 nu k^2 = 2e-5 |",
+         f"| hydrostatic, 10 s (the ctest `hydrostatic_10s_narrow`) | pressure L2 error | {100 * ho['l2']:.3f}% | "
+         f"{100 * hn['l2']:.3f}% | < 1% |",
+         f"| hydrostatic, 10 s | max speed / sqrt(g H) | {ho['max_speed_ratio']:.2e} | {hn['max_speed_ratio']:.2e} | "
+         "< 1e-3 |",
+         f"| hydrostatic, 10 s | mean drift / dx | {ho['mean_drift']:.2e} | {hn['mean_drift']:.2e} | < 0.1 |",
+         f"| bore | front speed vs Stoker S = {bo['stoker']['S']:.3f} m/s | {100 * bo['speed_error']:+.1f}% | "
+         f"{100 * bn['speed_error']:+.1f}% | reported |"]
     for name in off["violent"]["peaks"]:
         L.append(f"| violent sloshing | peak pressure {name} (Pa) | {off['violent']['peaks'][name]['max']:.0f} | "
                  f"{on['violent']['peaks'][name]['max']:.0f} | reported |")
+    return L
+
+
+def _shifting_decision(off, on):
+    """Why shifting stays off by default, with the numbers that decide it."""
+    so, sn = off["standing"], on["standing"]
+    bo, bn = off["bore"], on["bore"]
     a, b = off["bore_order_early"], on["bore_order_early"]
     growth_on = sn["odd_amplitudes"][-1] / sn["odd_amplitudes"][0] - 1
     growth_off = so["odd_amplitudes"][-1] / so["odd_amplitudes"][0] - 1
     ratio = [on["violent"]["peaks"][n]["max"] / off["violent"]["peaks"][n]["max"] for n in off["violent"]["peaks"]]
-    L += ["", "**Decision: shifting stays off by default.** What it is meant to do, it does: in the bore at "
-          f"t = {a['time']:.1f} s the closest pair moves from {a['nn_min']:.2f} dx to {b['nn_min']:.2f} dx apart and "
-          f"the 99th percentile of C falls from {a['C_p99']:.3f} to {b['C_p99']:.3f} (less clustering). But it does "
-          "something it should not: at the end of the bore and of the violent sloshing the mean C of the interior "
-          f"falls from {off['bore_order']['C_mean']:.3f} and {off['violent_order']['C_mean']:.3f} to "
-          f"{on['bore_order']['C_mean']:.3f} and {on['violent_order']['C_mean']:.3f}, and the area the fluid "
-          f"occupies grows by factors {on['bore_area']:.2f} and {on['violent_area']:.2f} (against "
-          f"{off['bore_area']:.2f} and {off['violent_area']:.2f} without shifting): the particles spread apart and "
-          "the fluid's volume grows (the projection keeps div u = 0 but does not restore a volume that "
-          "shifting has spread, and nothing in the present scheme does). It also changes the measured results: "
-          f"the bore front speed moves from {100 * bo['speed_error']:+.1f}% to {100 * bn['speed_error']:+.1f}% of "
-          "Stoker's, and the peak wall pressures of the violent sloshing change by factors of "
-          f"{min(ratio):.1f} to {max(ratio):.1f}. The still-water and standing-wave validations pass either way: "
-          "the hydrostatic tank is unaffected (shifting scales with |u|, of order 1e-6 m/s there), and the standing "
-          f"wave's period is {100 * so['error']:+.2f}% (off) and {100 * sn['error']:+.2f}% (on) of linear theory, "
-          f"its odd-mode amplitude changing by {100 * growth_off:+.1f}% and {100 * growth_on:+.1f}% over three "
-          "periods (without shifting the amplitude is not steady from period to period at this coarse spacing, "
-          "see the row above, so this does not decide the question). Since the volume growth is a defect and the cases validated here do "
-          "not need shifting to pass, the default is off; it remains available (`--set shifting.enabled=true`) "
-          "for runs where particle clustering is the larger problem.", ""]
-    return L
+    return ["", "**Decision: shifting stays off by default.** What it is meant to do, it does: in the bore at "
+            f"t = {a['time']:.1f} s the closest pair moves from {a['nn_min']:.2f} dx to {b['nn_min']:.2f} dx apart and "
+            f"the 99th percentile of C falls from {a['C_p99']:.3f} to {b['C_p99']:.3f} (less clustering). But it does "
+            "something it should not: at the end of the bore and of the violent sloshing the mean C of the interior "
+            f"falls from {off['bore_order']['C_mean']:.3f} and {off['violent_order']['C_mean']:.3f} to "
+            f"{on['bore_order']['C_mean']:.3f} and {on['violent_order']['C_mean']:.3f}, and the area the fluid "
+            f"occupies grows by factors {on['bore_area']:.2f} and {on['violent_area']:.2f} (against "
+            f"{off['bore_area']:.2f} and {off['violent_area']:.2f} without shifting): the particles spread apart and "
+            "the fluid's volume grows (the projection keeps div u = 0 but does not restore a volume that "
+            "shifting has spread, and nothing in the present scheme does). It also changes the measured results: "
+            f"the bore front speed moves from {100 * bo['speed_error']:+.1f}% to {100 * bn['speed_error']:+.1f}% of "
+            "Stoker's, and the peak wall pressures of the violent sloshing change by factors of "
+            f"{min(ratio):.1f} to {max(ratio):.1f}. The still-water and standing-wave validations pass either way: "
+            "the hydrostatic tank is unaffected (shifting scales with |u|, of order 1e-6 m/s there), and the standing "
+            f"wave's period is {100 * so['error']:+.2f}% (off) and {100 * sn['error']:+.2f}% (on) of linear theory, "
+            f"its odd-mode amplitude changing by {100 * growth_off:+.1f}% and {100 * growth_on:+.1f}% over three "
+            "periods (without shifting the amplitude is not steady from period to period at this coarse spacing, "
+            "see the row above, so this does not decide the question). Since the volume growth is a defect and the "
+            "cases validated here do not need shifting to pass, the default is off; it remains available "
+            "(`--set shifting.enabled=true`) for runs where particle clustering is the larger problem.", ""]
+
+
+def shifting_section(s, runs, out):
+    off, on = s["off"], s["on"]
+    return _shifting_order(off, on) + _shifting_effects(off, on) + _shifting_decision(off, on)

@@ -1,0 +1,585 @@
+"""docs/benchmarks.md and docs/images/benchmarks/*.png from the JSON files tools/bench and tools/bench_levers
+write: one function per section of the page.
+
+    /usr/bin/python3 tools/bench_report.py [WORK_DIR]     (default out/bench; `tools/bench --report` does the same)
+
+Every number in docs/benchmarks.md comes from WORK_DIR/bench.json, bench_run.json, classic.json and levers.json; the
+file is overwritten, so edit this module, not the Markdown.
+"""
+import json
+import os
+import shutil
+
+from report_helpers import pyplot, save, status, write_text
+
+from . import ROOT, STAGES
+
+# A run counts as taken "under load" when other processes used more than this many cores on average meanwhile.
+LOAD_LIMIT = 0.15
+# Quoted in the issue, not measured here.
+DUALSPHYSICS_SECONDS = 321.0
+PYSPH_SECONDS = 165.0
+CLASSIC_TARGET_SECONDS = 160.0
+
+
+def load(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def us(x):
+    return "" if x is None else f"{x * 1e6:.3g}"
+
+
+def fmt_n(n):
+    return f"{n:,}".replace(",", " ")
+
+
+def ms(x):
+    return "" if x is None else f"{x * 1e3:.3g}"
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Plots
+
+
+def plot_cost(plt, recs, image_dir):
+    """Cost per particle-step of the full step and of every stage against N, with the floor."""
+    n = [r["n_particles"] for r in recs]
+    fig, ax = plt.subplots(figsize=(9.5, 5.2))
+    markers = "os^vD<>"
+    for k, s in enumerate(STAGES):
+        y = [r["stage_seconds_per_particle_step"][s] * 1e6 for r in recs]
+        ax.loglog(n, y, marker=markers[k], ms=4, lw=1, label=s)
+    ax.loglog(n, [r["seconds_per_particle_step"] * 1e6 for r in recs], "k-o", lw=2.2, label="full step")
+    fl = [(r["n_particles"], r["floor_seconds_per_unknown"] * 1e6) for r in recs if r.get("floor_seconds_per_unknown")]
+    if fl:
+        ax.loglog([a for a, _ in fl], [b for _, b in fl], "k--s", lw=1.6, ms=4,
+                  label="floor: CG+BoomerAMG, 5-point (per unknown)")
+        ax.loglog([a for a, _ in fl], [3 * b for _, b in fl], "k:", lw=1.2, label="3 x floor (target)")
+    ax.set_xlabel("particles N (fluid + wall)")
+    ax.set_ylabel("wall seconds per particle-step [us]")
+    ax.set_title("isph 2D dam break: cost per particle and step, %d thread%s" %
+                 (recs[0]["omp_threads"], "" if recs[0]["omp_threads"] == 1 else "s"))
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
+    fig.tight_layout()
+    save(fig, os.path.join(image_dir, "cost_per_particle_step.png"), dpi=110, bbox_inches=None)
+
+
+def plot_iterations_memory(plt, recs, image_dir):
+    """PPE iterations and bytes per particle against N."""
+    n = [r["n_particles"] for r in recs]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    a1.semilogx(n, [r["ppe_iterations_mean"] for r in recs], "o-", label="isph PPE (mean, CG+BoomerAMG)")
+    a1.semilogx([r["n_particles"] for r in recs if r.get("floor_iterations") is not None],
+                [r["floor_iterations"] for r in recs if r.get("floor_iterations") is not None], "s--",
+                label="floor (5-point, zero guess)")
+    a1.axhline(1.3 * recs[0]["ppe_iterations_mean"], color="grey", ls=":", label="1.3 x PPE at smallest N")
+    a1.set_xlabel("particles N")
+    a1.set_ylabel("iterations per solve")
+    a1.set_ylim(bottom=0)
+    a1.grid(True, which="both", alpha=0.3)
+    a1.legend(fontsize=8)
+    a2.semilogx(n, [r["peak_rss_bytes"] / r["n_particles"] for r in recs], "o-", label="peak RSS / N")
+    if len(recs) >= 2:
+        slope = [(recs[i]["peak_rss_bytes"] - recs[i - 1]["peak_rss_bytes"]) /
+                 (recs[i]["n_particles"] - recs[i - 1]["n_particles"]) for i in range(1, len(recs))]
+        a2.semilogx(n[1:], slope, "^--", label="incremental: dRSS / dN")
+    a2.axhline(1536, color="grey", ls=":", label="1.5 KB target")
+    a2.set_yscale("log")
+    a2.set_xlabel("particles N")
+    a2.set_ylabel("bytes per particle")
+    a2.grid(True, which="both", alpha=0.3)
+    a2.legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, os.path.join(image_dir, "iterations_memory.png"), dpi=110, bbox_inches=None)
+
+
+def plot(records, image_dir):
+    plt = pyplot()
+    recs = sorted(records, key=lambda r: r["n_particles"])
+    plot_cost(plt, recs, image_dir)
+    plot_iterations_memory(plt, recs, image_dir)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Levers (tools/bench_levers, levers.json)
+
+
+def matmult_seconds(r):
+    return r["matmult_seconds"] / max(r["matmult_count"], 1)
+
+
+def setup_units(r):
+    return r["pcsetup_seconds"] / max(r["amg_setups"], 1) / matmult_seconds(r)
+
+
+def solve_units(r):
+    return (r["pcsetup_seconds"] + r["kspsolve_seconds"]) / matmult_seconds(r) / max(r["steps"], 1)
+
+
+def whole_run(r, base):
+    if not base:
+        return "-"
+    return f"{solve_units(r) * r['steps'] / (solve_units(base) * base['steps']):.2f} x"
+
+
+def render_levers(w, levers):
+    """The lever table of tools/bench_levers (levers.json): prediction first, then the measured outcome."""
+    recs = levers["records"]
+    base = next((r for r in recs if r["name"] == "default" and r["returncode"] == 0), None)
+    w(f"`tools/bench_levers` runs `{levers['case']}` (10 368 particles) to t = {levers['end_time']} s once per lever,")
+    w("one thread, frames off. Steps, PPE iterations and BoomerAMG setups do not depend on the machine's load; *CPU*")
+    w("is the process's user + system time, which depends on it less than wall time does (*other load*, in cores, is")
+    w("what other processes used meanwhile). Each")
+    w("prediction was written in `tools/bench_levers` before the lever was first measured.")
+    w("")
+    w("*Solve per step* is (PCSetUp + KSPSolve) / steps in units of the same run's cost of one product with the")
+    w("PPE matrix (the PETSc `MatMult` event: time / count). The unit is the same computation in every lever, and a")
+    w("ratio of two times from one run hardly depends on the load, so this column is what the levers are judged by;")
+    w("*one setup* is a BoomerAMG setup in the same unit. The `coo` lever does exactly the solver work of `default`,")
+    w("so the difference between those two rows is the measurement's noise.")
+    w("")
+    w("*Solve, whole run* multiplies by the steps, for levers that change the step count (the time step).")
+    w("")
+    w("| lever | steps | PPE iterations (mean) | AMG setups | one setup (MatMults) | solve per step (MatMults) | vs default | solve, whole run, vs default | PCSetUp (s) | KSPSolve (s) | CPU (s) | other load |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in recs:
+        if r["returncode"] != 0:
+            w(f"| `{r['name']}` | failed (status {r['returncode']}) | | | | | | | |")
+            continue
+        w(f"| `{r['name']}` | {r['steps']} | {r['ppe_iterations_mean']:.2f} | {r['amg_setups']} | "
+          f"{setup_units(r):.0f} | {solve_units(r):.0f} | "
+          f"{f'{solve_units(r) / solve_units(base):.2f} x' if base else '-'} | "
+          f"{whole_run(r, base)} | "
+          f"{r['pcsetup_seconds']:.1f} | {r['kspsolve_seconds']:.1f} | {r['cpu_seconds']:.1f} | "
+          f"{r['other_load_cores']:.2f} |")
+    w("")
+    checked = [r for r in recs if r.get("validation")]
+    if checked:
+        w("Levers that change accuracy, checked against the fast validation tests (`ctest -L validation` with the")
+        w("lever's options in `PETSC_OPTIONS`):")
+        w("")
+        for r in checked:
+            v = r["validation"]
+            verdict_text = ("every test passed: can be taken" if not v["failed"] else
+                            "failed " + ", ".join(f"`{t}`" for t in v["failed"]) + ": not taken")
+            w(f"- `{r['name']}`: {v['summary']}; {verdict_text}.")
+        w("")
+    w("Predictions, arguments and decisions:")
+    w("")
+    for r in recs:
+        w(f"- `{r['name']}` ({' '.join(r['args']) or 'no extra arguments'}): *predicted:* {r['prediction']}"
+          + (f" *Decision:* {r['decision']}" if r.get("decision") else ""))
+    w("")
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# The page, one function per section; each appends its lines with w
+
+
+def _title(w, records, classic):
+    """Title, the generated-file note and, when runs were taken under load, the provisional banner."""
+    w("# Benchmarks")
+    w("")
+    w("<!-- Generated by tools/bench (tools/benchmarks/report.py) from out/bench/*.json; do not edit by hand: edit")
+    w("     tools/benchmarks/report.py and run `tools/bench --report`. -->")
+    w("")
+    w("This page is written by `tools/bench`. Every number on it is that script's output, copied from the JSON files")
+    w("it writes (`out/bench/bench.json`, `bench_run.json`, `classic.json`; copies in `docs/images/benchmarks/`).")
+    w("")
+    busy = []
+    if records:
+        busy += [r for r in records if r.get("other_load_cores", 0) > LOAD_LIMIT]
+    if classic:
+        busy += [r for r in classic["runs"] if r.get("other_load_cores", 0) > LOAD_LIMIT]
+    if busy:
+        w("> **Provisional numbers.** Some runs below were taken while other jobs used the machine (column *other load*:")
+        w(f"> the average number of cores other processes kept busy during the run; above {LOAD_LIMIT} the run is")
+        w("> marked with †). On a 2-core machine that slows isph down and makes every timing here an upper bound.")
+        w("> Rerun `tools/bench` on a quiet machine to replace them; the command regenerates this whole page.")
+        w("")
+
+
+def _how_to_run(w):
+    w("## Contents")
+    w("")
+    w("- [How to run](#how-to-run)")
+    w("- [Runs on this page](#runs-on-this-page)")
+    w("- [Cost per particle and step](#cost-per-particle-and-step)")
+    w("- [Targets](#targets)")
+    w("- [Where the time goes](#where-the-time-goes)")
+    w("- [One or two threads](#one-or-two-threads)")
+    w("- [Time to solution: the classic dam break](#time-to-solution-the-classic-dam-break)")
+    w("- [Method](#method)")
+    w("- [Levers](#levers)")
+    w("")
+    w("## How to run")
+    w("")
+    w("```sh")
+    w("tools/bench            # everything (~30 min on a quiet 2-core machine): sizes 10k..640k (+1M if memory allows),")
+    w("                       # 1 vs 2 threads at 160k, the classic dam break with 1 and 2 threads; rewrites this page")
+    w("tools/bench --quick    # the two smallest sizes only, no classic run (a few minutes): tests the pipeline")
+    w("tools/bench --classic  # only the classic dam break (time to solution)")
+    w("tools/bench --report   # only re-render this page and the plots from out/bench/*.json")
+    w("tools/bench --help     # options: --sizes, --warmup, --steps, --petsc '-ppe_...', --set key=value, --out,")
+    w("                       # --no-build, --no-doc")
+    w("```")
+    w("")
+    w("`tools/bench` builds `isph` and `bench_floor` (`cmake --build build --target isph bench_floor`), copies both")
+    w("binaries to `out/bench/bin/` so that a rebuild during the run cannot change what is measured, and runs")
+    w("everything from there. Use `--out DIR --no-doc` for experiments that should not replace this page.")
+    w("")
+
+
+def _machine_lines(w, m, b):
+    w(f"- Machine: {m['cpu']}, {m['cores']} cores, {m['memory_bytes'] / 2**30:.1f} GiB, {m['os']}, "
+      f"Linux {m['kernel']}.")
+    w(f"- Build: {b['isph_version'] or 'isph ?'} ({b['build_type'] or '?'}), git {b['git_describe'] or '?'}"
+      + (f" with uncommitted changes in {len(b['modified_sources'])} files of src/ and solvers/"
+         if b.get("modified_sources") else "")
+      + f"; {b['compiler']}; PETSc {b['petsc']}, hypre {b['hypre'] or '?'}.")
+
+
+def _runs_on_page(w, run, classic):
+    w("## Runs on this page")
+    w("")
+    if run:
+        w(f"**Size sweep** (`bench.json`): `{run['command']}` ({run['kind']} run), {run['started']} to "
+          f"{run['finished']}, {run['elapsed_seconds'] / 60:.1f} min; load average "
+          f"{run['loadavg_before'][0]:.2f} before, {run['loadavg_after'][0]:.2f} after.")
+        w("")
+        _machine_lines(w, run["machine"], run["build"])
+        w("")
+    if classic:
+        w(f"**Classic dam break** (`classic.json`): `{classic['command']}`, {classic['started']} to "
+          f"{classic['finished']}.")
+        w("")
+        if not run or classic["build"]["isph_sha256"] != run["build"]["isph_sha256"]:
+            _machine_lines(w, classic["machine"], classic["build"])
+            w("")
+            if run:
+                w("The classic run used a different isph binary from the size sweep (see the build lines).")
+                w("")
+    if run and run["kind"] == "quick":
+        w("The size sweep on this page is a `--quick` run (two sizes): it tests the pipeline; the targets at 160k and")
+        w("640k particles need the full run.")
+        w("")
+
+
+def _cost(w, recs):
+    w("## Cost per particle and step")
+    w("")
+    w(f"2D dam break (`cases/dam_break.yaml` scaled by `particle_spacing`), {recs[0]['omp_threads']} OpenMP "
+      f"thread, one MPI process, {recs[0]['warmup_steps']} warm-up steps then {recs[0]['steps']} measured "
+      "steps at a fixed dt (see [Method](#method)). Times are wall-clock microseconds per particle and step, "
+      "N = fluid + wall particles.")
+    w("")
+    w("| N | dx (mm) | fluid | full step | " + " | ".join(STAGES) + " | other load |")
+    w("|" + "---|" * (5 + len(STAGES)))
+    for r in recs:
+        st = r["stage_seconds_per_particle_step"]
+        mark = " †" if r.get("other_load_cores", 0) > LOAD_LIMIT else ""
+        w(f"| {fmt_n(r['n_particles'])} | {r['particle_spacing'] * 1e3:.4g} | {fmt_n(r['n_fluid'])} | "
+          f"**{us(r['seconds_per_particle_step'])}** | " + " | ".join(us(st[s]) for s in STAGES) +
+          f" | {r.get('other_load_cores', 0):.2f}{mark} |")
+    w("")
+    w("| N | s per step | PPE unknowns | PPE iterations (mean) | nnz per row | peak RSS (MiB) | "
+      "RSS per particle (B) | floor (us per unknown) | floor setup + solve (us) | floor iterations | "
+      "step / floor |")
+    w("|" + "---|" * 11)
+    for r in recs:
+        ratio = (r["seconds_per_particle_step"] / r["floor_seconds_per_unknown"]
+                 if r.get("floor_seconds_per_unknown") else None)
+        w(f"| {fmt_n(r['n_particles'])} | {r['seconds_per_step']:.3g} | {fmt_n(r['ppe_unknowns'])} | "
+          f"{r['ppe_iterations_mean']:.2f} | {r['ppe_nnz_per_row']:.1f} | {r['peak_rss_bytes'] / 2**20:.0f} | "
+          f"{r['peak_rss_bytes'] / r['n_particles']:.0f} | {us(r.get('floor_seconds_per_unknown'))} | "
+          f"{us(r.get('floor_setup_seconds_per_unknown'))} + {us(r.get('floor_solve_seconds_per_unknown'))} | "
+          f"{r.get('floor_iterations', '')} | {'' if ratio is None else f'{ratio:.1f}'} |")
+    w("")
+    w("*full step* is the mean of `log.csv` `step_seconds` over the measured steps; the stage columns come from")
+    w("`summary.json` `stage_seconds` (their sum is within "
+      + f"{max(abs(r['stage_sum_seconds_per_particle_step'] / r['seconds_per_particle_step'] - 1) for r in recs) * 100:.0f}"
+      + " % of the full step here). *step / floor* is the full step per particle over the floor per unknown.")
+    w("")
+    w("![cost per particle-step against N](images/benchmarks/cost_per_particle_step.png)")
+    w("")
+    w("![PPE iterations and memory against N](images/benchmarks/iterations_memory.png)")
+    w("")
+
+
+def _targets(w, recs, run, classic):
+    w("## Targets")
+    w("")
+    w("Measured by the benchmark, not timed tests.")
+    w("")
+    w("| target | measured | verdict |")
+    w("|---|---|---|")
+    small, large = recs[0], recs[-1]
+    by_t = {r["target"]: r for r in recs}
+    for t in (160_000, 640_000):
+        r = by_t.get(t)
+        if r and r.get("floor_seconds_per_unknown"):
+            ratio = r["seconds_per_particle_step"] / r["floor_seconds_per_unknown"]
+            ratio_f = r["seconds_per_fluid_particle_step"] / r["floor_seconds_per_unknown"]
+            w(f"| full step per particle <= 3 x floor per unknown at {fmt_n(r['n_particles'])} particles | "
+              f"{us(r['seconds_per_particle_step'])} us vs {us(r['floor_seconds_per_unknown'])} us: "
+              f"{ratio:.1f} x ({ratio_f:.1f} x per fluid particle) | {status(ratio <= 3.0)} |")
+        else:
+            w(f"| full step per particle <= 3 x floor per unknown at {fmt_n(t)} particles | not run | - |")
+    if len(recs) >= 2:
+        ri = large["ppe_iterations_mean"] / small["ppe_iterations_mean"]
+        w(f"| PPE iterations at the largest N <= 1.3 x those at the smallest | {large['ppe_iterations_mean']:.2f}"
+          f" at {fmt_n(large['n_particles'])} vs {small['ppe_iterations_mean']:.2f} at "
+          f"{fmt_n(small['n_particles'])}: {ri:.2f} x | {status(ri <= 1.3)} |")
+        rc = large["seconds_per_particle_step"] / small["seconds_per_particle_step"]
+        w(f"| cost per particle-step at the largest N <= 1.3 x that at the smallest | "
+          f"{us(large['seconds_per_particle_step'])} us vs {us(small['seconds_per_particle_step'])} us: "
+          f"{rc:.2f} x | {status(rc <= 1.3)} |")
+    mem = large["peak_rss_bytes"] / large["n_particles"]
+    slope = None
+    if len(recs) >= 2:
+        slope = ((large["peak_rss_bytes"] - recs[-2]["peak_rss_bytes"]) /
+                 (large["n_particles"] - recs[-2]["n_particles"]))
+    w(f"| peak memory <= 1.5 KB (1536 B) per particle | {mem:.0f} B per particle at "
+      f"{fmt_n(large['n_particles'])} (peak RSS {large['peak_rss_bytes'] / 2**20:.0f} MiB)"
+      + (f"; {slope:.0f} B per added particle between the two largest sizes" if slope else "")
+      + f" | {status(mem <= 1536)} |")
+    if classic:
+        best = min(classic["runs"], key=lambda r: r["process_wall_seconds"])
+        w(f"| classic dam break (0.01 m, t = 1 s) well under {CLASSIC_TARGET_SECONDS:.0f} s | "
+          f"{best['process_wall_seconds']:.0f} s ({best['omp_threads']} thread(s)) | "
+          f"{status(best['process_wall_seconds'] < CLASSIC_TARGET_SECONDS)} |")
+    w("")
+    if run and run["kind"] == "quick":
+        w("With a `--quick` run, *largest N* is the second size (about 40k particles), not 640k.")
+        w("")
+
+
+def _where_the_time_goes(w, recs, classic):
+    small, large = recs[0], recs[-1]
+
+    w("## Where the time goes")
+    w("")
+    shares = {s: large["stage_seconds_per_particle_step"][s] / large["stage_sum_seconds_per_particle_step"]
+              for s in STAGES}
+    order = sorted(STAGES, key=lambda s: -shares[s])
+    w(f"At {fmt_n(large['n_particles'])} particles the stages take, in order: " +
+      ", ".join(f"{s} {shares[s] * 100:.0f} %" for s in order) + ".")
+    w("")
+    w("Inside the `solve` stage (PETSc `-log_view` events of the measured steps, run B minus run A, in ms per")
+    w("step). `PCSetUp` (the copy of the matrix to hypre's format and the BoomerAMG setup) and `KSPSolve` (the CG")
+    w("iterations, of which `PCApply` is the V-cycles) are separate events; the rest of the stage is building the")
+    w("PETSc matrix from isph's CSR arrays (create, preallocate, insert, assemble) and copying the vectors.")
+    w("")
+    w("| N | solve stage | matrix build | PCSetUp (AMG setup) | KSPSolve (CG) | of which PCApply | "
+      "AMG setup share of solve | floor: setup share |")
+    w("|---|---|---|---|---|---|---|---|")
+    for r in recs:
+        ev = r.get("petsc_events_seconds_per_step", {})
+        solve = r["stage_seconds_per_particle_step"]["solve"] * r["n_particles"]
+        pcs = ev.get("PCSetUp", {}).get("seconds_per_step")
+        ksp = ev.get("KSPSolve", {}).get("seconds_per_step")
+        pca = ev.get("PCApply", {}).get("seconds_per_step")
+        build = solve - pcs - ksp if pcs is not None and ksp is not None else None
+        fs = (r["floor_setup_seconds_per_unknown"] /
+              (r["floor_setup_seconds_per_unknown"] + r["floor_solve_seconds_per_unknown"])
+              if r.get("floor_seconds_per_unknown") else None)
+        w(f"| {fmt_n(r['n_particles'])} | {ms(solve)} | {ms(build)} | {ms(pcs)} | {ms(ksp)} | {ms(pca)} | "
+          f"{'' if pcs is None else f'{pcs / solve * 100:.0f} %'} | {'' if fs is None else f'{fs * 100:.0f} %'} |")
+    w("")
+    ev = large.get("petsc_events_seconds_per_step", {})
+    if ev.get("PCSetUp") and ev.get("KSPSolve"):
+        solve = large["stage_seconds_per_particle_step"]["solve"] * large["n_particles"]
+        pcs = ev["PCSetUp"]["seconds_per_step"]
+        ksp = ev["KSPSolve"]["seconds_per_step"]
+        w(f"At {fmt_n(large['n_particles'])} particles the BoomerAMG setup (rebuilt at most every "
+          f"`pressure_solver.reuse_preconditioner` steps, and at reorders and frames) is "
+          f"{pcs / solve * 100:.0f} % of the solve stage and "
+          f"{pcs / large['seconds_per_step'] * 100:.0f} % of the whole step; the CG iterations "
+          f"({large['ppe_iterations_mean']:.1f} per step in this window, started from the previous pressure) "
+          f"are {ksp / solve * 100:.0f} % of the stage and building the PETSc matrix "
+          f"{(solve - pcs - ksp) / solve * 100:.0f} %. The PPE rows carry {large['ppe_nnz_per_row']:.1f} "
+          "nonzeros against 5 for the floor's 5-point stencil, which makes the AMG setup (Galerkin products) "
+          "and every V-cycle several times dearer per unknown than the floor's.")
+        w("")
+    if classic:
+        r0 = classic["runs"][0]
+        n0 = r0["n_fluid"] + r0["n_wall"]
+        w(f"Over a whole run the PPE needs more iterations than in this early window: the classic dam break "
+          f"averages {r0['ppe_iterations_mean']:.1f} iterations per step (max {r0['ppe_iterations_max']}), "
+          f"against {small['ppe_iterations_mean']:.1f} to {large['ppe_iterations_mean']:.1f} here, and its "
+          f"time loop costs {r0['loop_wall_seconds'] / r0['steps'] / n0 * 1e6:.3g} us per particle-step "
+          f"({r0['omp_threads']} thread, {fmt_n(n0)} particles) with the solve stage at "
+          f"{r0['stage_seconds']['solve'] / sum(r0['stage_seconds'].values()) * 100:.0f} % of the time.")
+        w("")
+
+
+def _threads(w, run):
+    w("## One or two threads")
+    w("")
+    th = run.get("threads") if run else None
+    if th:
+        one, two = th["one_thread"], th["two_threads"]
+        w(f"At {fmt_n(th['n_particles'])} particles, microseconds per particle-step:")
+        w("")
+        w("| threads | full step | " + " | ".join(STAGES) + " | other load |")
+        w("|" + "---|" * (3 + len(STAGES)))
+        for r in (one, two):
+            st = r["stage_seconds_per_particle_step"]
+            w(f"| {r['omp_threads']} | **{us(r['seconds_per_particle_step'])}** | " +
+              " | ".join(us(st[s]) for s in STAGES) + f" | {r['other_load_cores']:.2f} |")
+        w("")
+        w(f"Speed-up of the full step: {one['seconds_per_particle_step'] / two['seconds_per_particle_step']:.2f} x. "
+          "The particle loops use OpenMP; the pressure solve (PETSc + hypre, one MPI process, hypre built "
+          "without OpenMP) stays serial, so it bounds the speed-up. On a 2-core machine that is also running "
+          "other jobs the second thread competes with them: read this comparison with the *other load* column.")
+        w("")
+    else:
+        w("Not measured in this run (the full run measures 1 vs 2 threads at 160k particles).")
+        w("")
+
+
+def _classic(w, classic):
+    w("## Time to solution: the classic dam break")
+    w("")
+    w("`cases/dam_break_classic.yaml`: a water column 1 m wide and 2 m high against the left wall of a tank 4 m")
+    w("wide (lid at 4 m), spacing 0.01 m (20 000 fluid particles), run to t = 1 s with the case's own output (frames")
+    w("every 0.05 s, probes and gauges every 5 ms), default solver settings. *Wall time* is the whole `isph run`")
+    w("process, start-up and output included; *time loop* is `summary.json` `wall_seconds`.")
+    w("")
+    if classic:
+        w("| threads | wall time (s) | time loop (s) | steps | dt min .. max (ms) | PPE iterations mean (max) | "
+          "peak RSS (MiB) | other load |")
+        w("|---|---|---|---|---|---|---|---|")
+        for r in classic["runs"]:
+            mark = " †" if r.get("other_load_cores", 0) > LOAD_LIMIT else ""
+            w(f"| {r['omp_threads']} | **{r['process_wall_seconds']:.1f}** | {r['loop_wall_seconds']:.1f} | "
+              f"{r['steps']} | {r['dt_min'] * 1e3:.3g} .. {r['dt_max'] * 1e3:.3g} | "
+              f"{r['ppe_iterations_mean']:.2f} ({r['ppe_iterations_max']}) | {r['peak_rss_bytes'] / 2**20:.0f} | "
+              f"{r['other_load_cores']:.2f}{mark} |")
+        w("")
+        r0 = classic["runs"][0]
+        tot = sum(v for k, v in r0["stage_seconds"].items())
+        w(f"Stages of the {r0['omp_threads']}-thread run: " + ", ".join(
+            f"{k} {v:.1f} s" for k, v in sorted(r0["stage_seconds"].items(), key=lambda kv: -kv[1]) if v > 0) +
+          f" (total {tot:.1f} s).")
+        w("")
+        w(f"For scale (figures quoted in the issue, not measured here): DualSPHysics 5.4 (WCSPH, CPU build, 2 OpenMP")
+        w(f"threads) needed {DUALSPHYSICS_SECONDS:.0f} s for this case on a 2-core machine of our kind, and PySPH's")
+        w(f"iterative ISPH {PYSPH_SECONDS:.0f} s at the coarser spacing 0.015 m (about 8 900 fluid particles).")
+        w("")
+    else:
+        w("Not run yet: `tools/bench --classic`.")
+        w("")
+
+
+def _method(w, records):
+    w("## Method")
+    w("")
+    if records:
+        recs = sorted(records, key=lambda r: r["n_particles"])
+        W, S = recs[0]["warmup_steps"], recs[0]["steps"]
+    else:
+        W, S = 5, 20
+    w("**Sizes.** `cases/dam_break.yaml` (column 0.6 m x 0.3 m in a 1.61 m x 1.0 m tank, 3 wall layers) is scaled by")
+    w("`--set particle_spacing=dx` with dx = 0.3 m / k, k chosen so that fluid + wall particles come closest to")
+    w("10k, 40k, 160k, 640k (and 1M): the wall particles grow like 1/dx, the fluid like 1/dx^2, so the spacings are")
+    w("not simply halved. The counts in the tables are `summary.json` `n_particles` (fluid + wall). The 1M size")
+    w("runs only if 1.5 x isph's own estimate of 2500 bytes per particle fits in `MemAvailable`.")
+    w("")
+    w("**A fixed number of steps.** The time step is fixed through `time.dt_max` at dt = cfl h / U with cfl = 0.25,")
+    w("h = 1.3 dx and U = 2 sqrt(g H) = 3.43 m/s (Ritter's front speed for H = 0.3 m), the step the CFL limit gives")
+    w("once the surge runs; it is below every other limit during the measured window, and a run to `time.end = k dt`")
+    w(f"takes exactly k steps (checked). The window is the first {W + S} steps of the collapse, t < 0.02 s at")
+    w("every size: the column has just been released and the pressure is close to hydrostatic, so the PPE is")
+    w("fully populated, and dt / h is the same at every size, so the sizes are compared like for like. Mean PPE")
+    w("iterations over a whole run are in the classic table for comparison.")
+    w("")
+    w(f"**Warm-up and subtraction.** For each size two runs are made with the same dt: A takes the {W} warm-up steps")
+    w(f"(the first solve starts from p = 0, the first steps fault in memory), B takes {W} + {S}. Both run with")
+    w("`--set output.frames=false --set output.probe_interval=1000 --set time.output_interval=1000` (no frame")
+    w("output, probes only at the start and end) and `-log_view`. Then")
+    w("")
+    w(f"- `seconds_per_particle_step` = mean of `log.csv` `step_seconds` over B's steps {W + 1} .. {W + S}, divided")
+    w("  by N (the step's scheme stages, the state check and the neighbour update; output excluded);")
+    w("- `stage_seconds_per_particle_step[s]` = (B `stage_seconds[s]` - A `stage_seconds[s]`) / S / N from")
+    w("  `summary.json` (the same clocks as the `isph*` events of `-log_view`; `stage_seconds` are cumulative over a")
+    w("  run, so the subtraction removes the warm-up steps and the initial neighbour search);")
+    w("- `ppe_iterations_mean`: mean `log.csv` `ksp_iterations` over the measured steps;")
+    w("- `ppe_nnz_per_row`: `total: nonzeros` / `rows` that `-ppe_ksp_view_mat ::ascii_info` prints for the last")
+    w("  solve of run A (only in run A, so that B is not disturbed); the PPE has one row per fluid particle;")
+    w("- `peak_rss_bytes`: peak resident set of the run-B process (`ru_maxrss` from `wait4`, the number")
+    w("  `/usr/bin/time -v` prints as *Maximum resident set size*). It includes the fixed cost of PETSc, MPI and")
+    w("  HDF5 (tens of MiB), which dominates at small N; the *incremental* bytes per added particle in the memory")
+    w("  plot removes it;")
+    w("- the PETSc events inside the solve stage (`PCSetUp`, `PCApply`, `MatMult`) from `-log_view`, B minus A.")
+    w("")
+    w("**The floor.** `build/tools/bench_floor -n N` (`tools/bench_floor.c`, built with the same PETSc) solves the")
+    w("5-point Laplacian on a sqrt(N) x sqrt(N) grid (Dirichlet boundary) with N = the PPE's number of unknowns")
+    w("(the fluid particles), random right-hand side, zero initial guess, KSPCG + PCHYPRE BoomerAMG with hypre's")
+    w("own defaults (Falgout coarsening, classical interpolation, symmetric-SOR/Jacobi smoothing, strong threshold")
+    w("0.25: a good AMG for the 5-point stencil; isph's PPE uses HMIS, ext+i and P_max 4 instead, chosen in")
+    w("[Levers](#levers)) and isph's `pressure_solver.rtol` = 1e-8. It times `KSPSetUp` (the AMG setup) and `KSPSolve` separately; the")
+    w("floor per unknown is the median of (setup + solve) / N over at least 3 repeats and at least 2 s of solves")
+    w("(the split into setup and solve shows their separate medians). isph's solve stage additionally copies its")
+    w("matrix into PETSc every step, and starts CG from the previous pressure instead of zero.")
+    w("")
+    w("**Load.** For every run the script reads the machine's busy CPU time from `/proc/stat` before and after and")
+    w("subtracts the run's own CPU time: *other load* is what other processes used, in cores, on average.")
+    w("")
+    w("**Threads.** The main table uses `OMP_NUM_THREADS=1`. The thread comparison reruns one size with 2 threads.")
+    w("")
+
+
+def _levers(w, work, image_dir):
+    w("## Levers")
+    w("")
+    levers = load(os.path.join(work, "levers.json"))
+    for name in ("levers.json",):
+        if os.path.exists(os.path.join(work, name)):
+            shutil.copy2(os.path.join(work, name), os.path.join(image_dir, name))
+    if not levers:
+        w("Not measured yet: `tools/bench_levers`.")
+        w("")
+    else:
+        render_levers(w, levers)
+
+
+def render(work, root=ROOT):
+    """Write docs/benchmarks.md under `root` and its plots from the JSON files in `work`; copy the JSON files to
+    docs/images/benchmarks/."""
+    records = load(os.path.join(work, "bench.json"))
+    run = load(os.path.join(work, "bench_run.json"))
+    classic = load(os.path.join(work, "classic.json"))
+    image_dir = os.path.join(root, "docs", "images", "benchmarks")
+    os.makedirs(image_dir, exist_ok=True)
+    for name in ("bench.json", "bench_run.json", "classic.json"):
+        if os.path.exists(os.path.join(work, name)):
+            shutil.copy2(os.path.join(work, name), os.path.join(image_dir, name))
+    if records:
+        plot(records, image_dir)
+    L = []
+    w = L.append
+    _title(w, records, classic)
+    _how_to_run(w)
+    _runs_on_page(w, run, classic)
+    if records:
+        recs = sorted(records, key=lambda r: r["n_particles"])
+        _cost(w, recs)
+        _targets(w, recs, run, classic)
+        _where_the_time_goes(w, recs, classic)
+        _threads(w, run)
+    _classic(w, classic)
+    _method(w, records)
+    _levers(w, work, image_dir)
+    write_text(os.path.join(root, "docs", "benchmarks.md"), "\n".join(L))
+
+
+def main(argv):
+    """tools/bench_report.py [WORK_DIR]"""
+    render(argv[1] if len(argv) > 1 else os.path.join(ROOT, "out", "bench"), ROOT)
