@@ -63,14 +63,19 @@ def check_schema(directory):
     print(f"schema ok: {len(frames(directory))} frames")
 
 
-def check_hydrostatic(directory, depth):
+def at_rest(directory, depth):
+    """The last frame, the relative L2 error of its fluid pressure against rho g (H - y) (y the vertical, last
+    axis) and the largest fluid speed."""
     last = isph_io.load_frame(frames(directory)[-1])
     fluid = last["kind"] == 0
-    y = last["position"][fluid, -1]
     p = last["pressure"][fluid]
-    exact = RHO * G * (depth - y)
+    exact = RHO * G * (depth - last["position"][fluid, -1])
     l2 = np.sqrt(np.sum((p - exact) ** 2) / np.sum(exact ** 2))
-    speed = np.linalg.norm(last["velocity"][fluid], axis=1).max()
+    return last, l2, np.linalg.norm(last["velocity"][fluid], axis=1).max()
+
+
+def check_hydrostatic(directory, depth):
+    last, l2, speed = at_rest(directory, depth)
     print(f"t = {last['time']}: relative L2 pressure error {l2:.3e}, max speed {speed:.3e} m/s")
     # 1%: the issue's acceptance tolerance. With p = 0 on the top particle row the scheme's known first-order
     # error is rho g dx/2, a relative L2 error of (dx/2) sqrt(3)/H (0.87% for dx = 5 mm, H = 0.5 m).
@@ -84,14 +89,8 @@ def check_hydrostatic(directory, depth):
 def check_hydrostatic_offset(directory, depth, dx):
     """p = 0 on the top particle row puts the pressure rho g dx/2 below hydrostatic everywhere (docs/theory.md):
     the relative L2 error must be that offset, (dx/2) sqrt(3)/H for a linear profile, and nothing more."""
-    last = isph_io.load_frame(frames(directory)[-1])
-    fluid = last["kind"] == 0
-    z = last["position"][fluid, -1]
-    p = last["pressure"][fluid]
-    exact = RHO * G * (depth - z)
-    l2 = np.sqrt(np.sum((p - exact) ** 2) / np.sum(exact ** 2))
+    last, l2, speed = at_rest(directory, depth)
     offset = 0.5 * dx * np.sqrt(3.0) / depth
-    speed = np.linalg.norm(last["velocity"][fluid], axis=1).max()
     print(f"dimension {last['dimension']}: relative L2 error {l2:.4e}, first-order offset {offset:.4e}, "
           f"max speed {speed:.3e} m/s")
     # 2% of the offset: the offset formula holds exactly for a column of equal rows; the rest is solver tolerance.
