@@ -66,18 +66,8 @@ int main(int argc, char** argv) {
     std::cerr << "isph: error: PETSc failed to initialise" << std::endl;
     return isph::exit_run_failed;
   }
-  int rank = 0, size = 1;
+  int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  MPI_Comm_size(PETSC_COMM_WORLD, &size);
-  if (size > 1) {
-    // The particles are not distributed among processes yet: every rank would run the whole case, solve its own
-    // copy of the PPE and write duplicated rows. Refuse rather than produce that (docs/usage.md).
-    if (rank == 0)
-      std::cerr << "isph: error: isph runs on one process; mpirun started " << size
-                << " (domain decomposition is not available yet: run without mpirun, or with -np 1)" << std::endl;
-    PetscFinalize();
-    return isph::exit_bad_input;
-  }
   // Our handlers instead of PETSc's: SIGINT/SIGTERM end the run cleanly with a checkpoint.
   PetscPopSignalHandler();
   isph::install_interrupt_handlers();

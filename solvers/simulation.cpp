@@ -180,6 +180,8 @@ class Simulation {
                       std::to_string(frame.particles.group[i]) + ", but the case defines only " +
                       std::to_string(system_.groups.size()) + " (a different case file?)");
     system_.particles = std::move(frame.particles);
+    // Every rank read the whole frame: keep this rank's share, on however many ranks this run has.
+    system_.distribute();
     state_ = frame.state;
     state_.checkpoint = false;
     start_time_ = state_.time;

@@ -45,6 +45,19 @@ void WcsphScheme<Dim>::start() {
     auto [it, inserted] = top.emplace(column(i), p.position[i][up]);
     if (!inserted) it->second = std::max(it->second, p.position[i][up]);
   }
+  if (s_.comm.size() > 1) {
+    // A column can span several ranks: its top is the highest over all of them.
+    struct ColumnTop {
+      std::int64_t key;
+      double height;
+    };
+    std::vector<ColumnTop> local;
+    for (const auto& [key, height] : top) local.push_back({key, height});
+    for (const ColumnTop& c : s_.comm.all_gather(local)) {
+      auto [it, inserted] = top.emplace(c.key, c.height);
+      if (!inserted) it->second = std::max(it->second, c.height);
+    }
+  }
   for (std::size_t i = 0; i < s_.n_owned(); ++i) {
     if (!is_fluid(p.kind[i])) continue;
     const double depth = top[column(i)] + 0.5 * s_.dx - p.position[i][up];
@@ -170,6 +183,8 @@ void WcsphScheme<Dim>::half_step(double t, double dt) {
   wall_motion(s_, t + 0.5 * dt, half, /*move=*/true);
   s_.halo().update(p.density, n);
   s_.halo().update(p.velocity, n);
+  // The midpoint rates are evaluated at the midpoint positions, of ghosts too.
+  s_.halo().update_positions(p.position, n);
 }
 
 template <int Dim>

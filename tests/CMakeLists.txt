@@ -95,3 +95,4 @@ set_tests_properties(layering PROPERTIES LABELS style TIMEOUT 60)
 # they may define their own registration helpers and labels.
 add_subdirectory(cli)
 add_subdirectory(integration)
+add_subdirectory(mpi)

@@ -7,6 +7,8 @@ std::int64_t resolve_collisions(ParticleSystem<Dim>& s, const WallMotion<Dim>& m
                                 const Case::Collision& parameters) {
   auto& p = s.particles;
   const auto n = static_cast<std::int64_t>(s.n_owned());
+  // The velocities of neighbours on other ranks (and of periodic images) as they are now, after the projection.
+  s.halo().update(p.velocity, s.n_owned());
   const double d_c = parameters.distance * s.dx;
   const double d_c2 = d_c * d_c;
   const double e = parameters.restitution;

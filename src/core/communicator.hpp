@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace isph {
@@ -49,6 +50,19 @@ class Communicator {
   }
 
   void barrier() const { MPI_Barrier(comm_); }
+
+  /// Every rank's `local` values, concatenated in rank order, on every rank (T trivially copyable).
+  template <class T>
+  std::vector<T> all_gather(const std::vector<T>& local) const {
+    static_assert(std::is_trivially_destructible_v<T>, "gathered as bytes (numbers, fixed-size vectors)");
+    const int bytes = static_cast<int>(local.size() * sizeof(T));
+    std::vector<int> counts(size_), displacements(size_, 0);
+    MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+    for (int r = 1; r < size_; ++r) displacements[r] = displacements[r - 1] + counts[r - 1];
+    std::vector<T> all((displacements.back() + counts.back()) / sizeof(T));
+    MPI_Allgatherv(local.data(), bytes, MPI_BYTE, all.data(), counts.data(), displacements.data(), MPI_BYTE, comm_);
+    return all;
+  }
 
  private:
   double reduce(double x, MPI_Op op) const {

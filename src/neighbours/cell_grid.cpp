@@ -2,23 +2,42 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include "core/error.hpp"
 
 namespace isph {
 
 template <int Dim>
-void CellGrid<Dim>::build(const Box<Dim>& box, double cell_size, const std::vector<Vec<Dim>>& positions,
-                          std::size_t n) {
+void CellGrid<Dim>::build(const Box<Dim>& box, double cell_size, const std::vector<Vec<Dim>>& positions, std::size_t n,
+                          bool window) {
   ISPH_VERIFY(cell_size > 0.0, "cell size " << cell_size);
   origin_ = box.lo;
   cell_size_ = cell_size;
   inv_cell_size_ = 1.0 / cell_size;
-  std::int64_t total = 1;
   for (int d = 0; d < Dim; ++d) {
     const double cells = std::floor((box.hi[d] - box.lo[d]) * inv_cell_size_) + 1.0;
-    n_[d] = static_cast<int>(std::max(1.0, cells));
-    total *= n_[d];
+    n_lattice_[d] = static_cast<int>(std::max(1.0, cells));
+    n_[d] = n_lattice_[d];
+    offset_[d] = 0;
   }
+  if (window && n > 0) {
+    std::array<int, Dim> lo, hi;
+    lo.fill(std::numeric_limits<int>::max());
+    hi.fill(0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto c = cell_coords(positions[i]);  // lattice coordinates while the window is the whole lattice
+      for (int d = 0; d < Dim; ++d) {
+        lo[d] = std::min(lo[d], c[d]);
+        hi[d] = std::max(hi[d], c[d]);
+      }
+    }
+    for (int d = 0; d < Dim; ++d) {
+      offset_[d] = lo[d];
+      n_[d] = hi[d] - lo[d] + 1;
+    }
+  }
+  std::int64_t total = 1;
+  for (int d = 0; d < Dim; ++d) total *= n_[d];
 
   // Counting sort by cell index.
   cell_of_.resize(n);
@@ -39,8 +58,9 @@ std::array<int, Dim> CellGrid<Dim>::cell_coords(const Vec<Dim>& x) const {
   for (int d = 0; d < Dim; ++d) {
     const double s = (x[d] - origin_[d]) * inv_cell_size_;
     // Clamp before the conversion to int so that far-away or non-finite positions cannot overflow.
-    const double clamped = std::isfinite(s) ? std::clamp(s, 0.0, static_cast<double>(n_[d] - 1)) : 0.0;
-    c[d] = static_cast<int>(clamped);
+    const double clamped = std::isfinite(s) ? std::clamp(s, 0.0, static_cast<double>(n_lattice_[d] - 1)) : 0.0;
+    // Then into the stored window (a no-op without one): clamping keeps lattice neighbours within one cell.
+    c[d] = std::clamp(static_cast<int>(clamped) - offset_[d], 0, n_[d] - 1);
   }
   return c;
 }

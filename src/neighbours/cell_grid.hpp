@@ -17,14 +17,18 @@ namespace isph {
 template <int Dim>
 class CellGrid {
  public:
-  /// Bucket particles [0, n) of `positions`. Positions outside `box` fall in the nearest boundary cell, which
-  /// keeps the search correct (distances are always checked) if slower.
-  void build(const Box<Dim>& box, double cell_size, const std::vector<Vec<Dim>>& positions, std::size_t n);
+  /// Bucket particles [0, n) of `positions` on the lattice of cells of `cell_size` from box.lo. Positions outside
+  /// `box` fall in the nearest boundary cell, which keeps the search correct (distances are always checked) if
+  /// slower. With `window`, only the cells from the lowest to the highest cell holding a particle are stored (a rank
+  /// of a parallel run holds a small piece of a large domain); a particle falls in the same lattice cell either
+  /// way, and cells are visited in the same relative order, so the neighbour lists are identical.
+  void build(const Box<Dim>& box, double cell_size, const std::vector<Vec<Dim>>& positions, std::size_t n,
+             bool window = false);
 
   std::int64_t n_cells() const { return static_cast<std::int64_t>(cell_start_.size()) - 1; }
   double cell_size() const { return cell_size_; }
 
-  /// Integer cell coordinates of a point (clamped into the grid).
+  /// Integer cell coordinates of a point in the stored cells (clamped into them).
   std::array<int, Dim> cell_coords(const Vec<Dim>& x) const;
   std::int64_t cell_index(const std::array<int, Dim>& c) const;
 
@@ -58,7 +62,9 @@ class CellGrid {
   Vec<Dim> origin_ = Vec<Dim>::Zero();
   double cell_size_ = 1.0;
   double inv_cell_size_ = 1.0;
-  std::array<int, Dim> n_{};
+  std::array<int, Dim> n_{};          ///< stored cells per axis
+  std::array<int, Dim> n_lattice_{};  ///< cells per axis of the whole box
+  std::array<int, Dim> offset_{};     ///< lattice coordinates of the first stored cell
   std::vector<std::int64_t> cell_start_;
   std::vector<std::int32_t> sorted_;
   std::vector<std::int64_t> cell_of_;

@@ -35,6 +35,18 @@ void Particles<Dim>::add_ghost(std::size_t source, const Vec<Dim>& x) {
 }
 
 template <int Dim>
+void Particles<Dim>::resize_ghosts(std::size_t n_ghost) {
+  for_each_field([n = n_owned_ + n_ghost](auto& field) { field.resize(n); });
+}
+
+template <int Dim>
+void Particles<Dim>::append_owned(std::size_t count) {
+  ISPH_VERIFY(n_ghost() == 0, "append_owned with " << n_ghost() << " ghosts");
+  for_each_field([n = n_owned_ + count](auto& field) { field.resize(n); });
+  n_owned_ = size();
+}
+
+template <int Dim>
 void Particles<Dim>::permute(const std::vector<std::int32_t>& order) {
   ISPH_VERIFY(n_ghost() == 0 && order.size() == size(),
               "permute: " << order.size() << " indices for " << size() << " particles, " << n_ghost() << " ghosts");

@@ -67,6 +67,13 @@ class Particles {
   /// Append a ghost copy of particle `source` at position `x` (a periodic image or a halo copy).
   void add_ghost(std::size_t source, const Vec<Dim>& x);
 
+  /// Make room for `n_ghost` ghosts after the owned particles (their values are then filled by the Halo).
+  void resize_ghosts(std::size_t n_ghost);
+
+  /// Append `count` owned particles with default values, to be filled field by field (migration between ranks).
+  /// Requires no ghosts.
+  void append_owned(std::size_t count);
+
   /// Reorder the owned particles: new particle k is old particle order[k]. Requires no ghosts.
   void permute(const std::vector<std::int32_t>& order);
 

@@ -25,6 +25,9 @@ std::vector<double> PressureProbes<Dim>::sample(const ParticleSystem<Dim>& s, do
   for (std::size_t k = 0; k < points_.size(); ++k) {
     Vec<Dim> x = points_[k], v, a;
     if (group_[k] >= 0) s.groups[group_[k]].at(t).point(points_[k], x, v, a);
+    // Only the rank that owns the probe point sums, over its owned particles and ghosts: every particle within a
+    // support of the point is one of those there, and is counted once over all ranks.
+    if (!s.owns_point(x)) continue;
     s.grid().for_each_candidate(x, [&](std::int32_t f) {
       if (!is_fluid(p.kind[f])) return;
       const Vec<Dim> d = x - p.position[f];

@@ -40,6 +40,7 @@ std::vector<double> WaveGauges<Dim>::sample(const ParticleSystem<Dim>& s, double
       Vec<Dim> x = points_[g], v, a;
       x[up] = hi - step * static_cast<double>(k);
       if (moving) frame.point(Vec<Dim>(x), x, v, a);
+      if (!s.owns_point(x)) continue;  // summed on the rank owning the sample point only (as the probes)
       s.grid().for_each_candidate(x, [&](std::int32_t j) {
         const double r = (x - p.position[j]).norm();
         if (r < radius) sums[2 * k + (is_fluid(p.kind[j]) ? 0 : 1)] += s.volume(j) * s.kernel.value(r);

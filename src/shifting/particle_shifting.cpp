@@ -17,6 +17,9 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
   const double cap = parameters.max_shift * s.dx;
   std::vector<Vec<Dim>> shift(n, Vec<Dim>::Zero());
   double largest = 0.0;
+  // Ghosts must carry their sources' positions and velocities after this step's advection, as owned neighbours do.
+  s.halo().update_positions(p.position, s.n_owned());
+  s.halo().update(p.velocity, s.n_owned());
 
   // Pass 1: the shift of every fluid particle, from the positions before any particle moves.
 #pragma omp parallel for schedule(static) reduction(max : largest)

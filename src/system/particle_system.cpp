@@ -27,11 +27,14 @@ ParticleSystem<Dim>::ParticleSystem(const Case& c, Scene<Dim> scene, Communicato
       nu(c.fluid.viscosity),
       fluid_height(scene.fluid_height),
       fluid_top(scene.fluid_top),
-      search_(domain, periodic, kernel.support_radius(), c.neighbours.reorder_interval) {
+      search_(domain, periodic, kernel.support_radius(), c.neighbours.reorder_interval, comm,
+              partition_options_from_petsc()) {
   for (int d = 0; d < Dim; ++d) {
     gravity[d] = c.gravity[d];
     body_force[d] = c.body_force[d];
   }
+  // Every rank generated the whole scene: keep this rank's share.
+  search_.distribute(particles);
 }
 
 template class ParticleSystem<2>;

@@ -22,14 +22,27 @@ class ParticleSystem {
   ParticleSystem(const Case& c, Scene<Dim> scene, Communicator comm = Communicator());
 
   /// Rebuild ghosts, the cell grid and the neighbour lists for the current positions (NeighbourSearch::update).
+  /// Collective.
   void update_neighbours(std::int64_t step) { search_.update(particles, step); }
+
+  /// `particles` holds the same complete set on every rank (after a restart read the frame): keep this rank's
+  /// share. The constructor does this for the generated particles. Collective.
+  void distribute() { search_.distribute(particles); }
 
   /// Neighbour rows of the owned particles, periodic ghosts and the cell grid, as of the last update.
   const NeighbourList& neighbours() const { return search_.list(); }
   const Halo<Dim>& halo() const { return search_.halo(); }
   const CellGrid<Dim>& grid() const { return search_.grid(); }
-  /// Reorders of the particles by cell so far: the PPE row order changes with each.
+  /// Reorders of the particles by cell (and migrations between ranks) so far: the PPE row order changes with each.
   std::int64_t reorder_count() const { return search_.reorder_count(); }
+  const Decomposition<Dim>& decomposition() const { return search_.decomposition(); }
+  Decomposition<Dim>& decomposition() { return search_.decomposition(); }
+  const PartitionStats& partition_stats() const { return search_.partition_stats(); }
+
+  /// Whether this rank owns the point x: it then holds every particle within one support of x, owned or ghost, so
+  /// that a sum over the particles around x (a probe, a gauge sample) is complete here and is made on this rank
+  /// only. Always true on one rank.
+  bool owns_point(const Vec<Dim>& x) const { return search_.decomposition().owns(x); }
 
   /// Inside the domain along every non-periodic axis (a periodic axis wraps at the next neighbour update).
   bool inside_domain(const Vec<Dim>& x) const {

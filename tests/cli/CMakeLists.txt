@@ -38,13 +38,13 @@ isph_cli_test(bad_restart_frame 3 "not_a_frame.h5: cannot open as an HDF5 frame"
 isph_cli_test(unwritable_output 3 "the output directory cannot be created or written"
               run ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml --out /proc/isph_cannot_write_here)
 
-# More than one MPI rank is refused until the particles are distributed (otherwise every rank would run the whole
-# case and write duplicated rows); nothing is written.
-add_test(NAME cli_mpi_two_ranks
+# Under mpirun a bad case file is reported by rank 0 with the same message and exit status 2 as on one process
+# (every rank reads and checks the case before anything is distributed or written).
+add_test(NAME cli_mpi_bad_case
          COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-                 ${runner} 2 "isph runs on one process; mpirun started 2"
-                 ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:isph> run
-                 ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml --out ${out}/mpi_two_ranks)
-set_tests_properties(cli_mpi_two_ranks PROPERTIES LABELS cli TIMEOUT 120)
+                 ${runner} 2 "unknown_key.yaml:8: unknown key 'unknown_thing'"
+                 ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:isph> run ${bad}/unknown_key.yaml
+                 --out ${out}/mpi_bad_case)
+set_tests_properties(cli_mpi_bad_case PROPERTIES LABELS "cli;mpi" TIMEOUT 120)
 isph_cli_test(second_case_file 2 "unexpected argument 'second.yaml': isph run takes one case file"
               run ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml second.yaml --out ${out})
