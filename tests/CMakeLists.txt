@@ -76,6 +76,8 @@ isph_register_test(test_operators_convergence TARGET test_operators LABELS conve
 isph_add_test(test_ppe_matrix SOURCES test_ppe_matrix.cpp LABELS unit)
 isph_add_test(test_free_surface SOURCES test_free_surface.cpp LABELS unit)
 isph_add_test(test_case_reader SOURCES test_case_reader.cpp LABELS unit)
+isph_add_test(test_case_keys SOURCES test_case_keys.cpp LABELS unit)
+target_compile_definitions(test_case_keys PRIVATE ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 isph_add_test(test_motion SOURCES test_motion.cpp LABELS unit)
 
 # The C++ style of .clang-format (tools/format applies it): CI fails on a file that drifts from it.
@@ -90,6 +92,11 @@ endif()
 find_program(ISPH_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME layering COMMAND ${ISPH_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layers)
 set_tests_properties(layering PROPERTIES LABELS style TIMEOUT 60)
+
+# docs/case-files.md lists the declared case-file keys exactly as src/case/case_keys.cpp declares them.
+add_test(NAME case_keys_doc COMMAND ${ISPH_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/case_keys_doc --check
+                                    --case-keys $<TARGET_FILE:case_keys>)
+set_tests_properties(case_keys_doc PROPERTIES LABELS style TIMEOUT 60)
 
 # Test directories with their own CMakeLists.txt (e.g. cli/, integration/) are added here with add_subdirectory();
 # they may define their own registration helpers and labels.

@@ -5,3 +5,8 @@
 # (build/tools/bench_floor) and is not a test; see docs/benchmarks.md.
 add_executable(bench_floor bench_floor.c)
 target_link_libraries(bench_floor PRIVATE PkgConfig::PETSC MPI::MPI_C m)
+
+# case_keys (tools/case_keys.cpp): prints the declared case-file keys as the tables of docs/case-files.md;
+# tools/case_keys_doc writes them into the page, and the ctest case_keys_doc checks that the page is current.
+add_executable(case_keys case_keys.cpp)
+target_link_libraries(case_keys PRIVATE isph_lib)

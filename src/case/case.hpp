@@ -75,8 +75,12 @@ struct Case {
   } time;
 
   struct FreeSurface {
-    double threshold = 0.0;  ///< div(r) below this flags a surface particle
-    bool scan = true;        ///< Marrone et al. (2010) umbrella scan after the div(r) test
+    /// Lee et al. (2008) propose 1.5 (2D) and 2.4 (3D); tests/test_free_surface.cpp checks that these lie between
+    /// what the outermost particle row and the second row of a regular lattice give with the default kernel
+    /// (Wendland C2, h/dx = 1.3).
+    static double default_threshold(int dimension) { return dimension == 2 ? 1.5 : 2.4; }
+    double threshold = default_threshold(2);  ///< div(r) below this flags a surface particle
+    bool scan = true;                         ///< Marrone et al. (2010) umbrella scan after the div(r) test
   } free_surface;
 
   struct PressureSolver {

@@ -3,11 +3,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
 
 #include "case/case.hpp"
+#include "case/case_keys.hpp"
 #include "case/yaml_reader.hpp"
 #include "core/error.hpp"
 
@@ -24,16 +26,6 @@ std::string format(double v) {
 void require_positive(YamlMapReader& r, const std::string& key, double v) {
   if (!(v > 0.0)) r.fail(key, "value " + format(v) + " must be positive");
 }
-
-void require_range(YamlMapReader& r, const std::string& key, double v, double lo, double hi) {
-  if (!(v >= lo && v <= hi))
-    r.fail(key, "value " + format(v) + " is outside the accepted range [" + format(lo) + ", " + format(hi) + "]");
-}
-
-// Documented default of the free-surface threshold on div(r), per dimension: Lee et al. (2008) propose 1.5 (2D)
-// and 2.4 (3D); tests/test_free_surface.cpp checks that these lie between what the outermost particle row and the
-// second row of a regular lattice give with the default kernel (Wendland C2, h/dx = 1.3).
-double default_surface_threshold(int dim) { return dim == 2 ? 1.5 : 2.4; }
 
 // Prescribed motion of a wall block (src/motion/prescribed_motion.hpp); a non-zero `velocity` without `motion` is
 // the constant motion.
@@ -127,8 +119,7 @@ void read_geometry(YamlMapReader& root, Case& c) {
           g.min[d] = std::min(g.min[d], xy[d]);
           g.max[d] = std::max(g.max[d], xy[d]);
         }
-      g.layers = static_cast<int>(block.get_int("layers", 0));
-      if (g.layers < 0 || g.layers > 20) block.fail("layers", "must be between 0 (automatic) and 20");
+      g.layers = static_cast<int>(block.get_int("layers", 0, 0, 20));
     } else {
       g.min = block.require_vector("min", c.dimension);
       g.max = block.require_vector("max", c.dimension);
@@ -156,8 +147,7 @@ void read_geometry(YamlMapReader& root, Case& c) {
       read_motion(block, c, g);
     }
     if (g.type == GeometryBlock::Type::tank) {
-      g.layers = static_cast<int>(block.get_int("layers", 0));
-      if (g.layers < 0 || g.layers > 20) block.fail("layers", "must be between 0 (automatic) and 20");
+      g.layers = static_cast<int>(block.get_int("layers", 0, 0, 20));
       g.open_top = block.get_bool("open_top", false);
     }
     block.finish();
@@ -219,140 +209,37 @@ Case read_root(YAML::Node root_node, std::shared_ptr<YamlSource> source) {
   c.name = root.require_string("name");
   if (c.name.empty() || c.name.find_first_of("/\\ \t") != std::string::npos || c.name == "." || c.name == "..")
     root.fail("name", "'" + c.name + "' must be a plain directory name (no slashes or blanks)");
-  c.dimension = static_cast<int>(root.get_int("dimension", 2));
-  if (c.dimension != 2 && c.dimension != 3) root.fail("dimension", "must be 2 or 3");
+  c.dimension = static_cast<int>(root.get_int("dimension", c.dimension, 2, 3));
   const int dim = c.dimension;
-  c.scheme = root.get_choice("scheme", "isph", {"isph", "wcsph"});
+  c.scheme = root.get_choice("scheme", c.scheme, {"isph", "wcsph"});
   c.particle_spacing = root.require_double("particle_spacing");
   c.particle_spacing_at = root.where("particle_spacing");
   require_positive(root, "particle_spacing", c.particle_spacing);
 
-  {
-    auto k = root.map("kernel");
-    c.kernel.type = k.get_choice("type", "wendland_c2", {"wendland_c2", "cubic_spline", "quintic_spline"});
-    c.kernel.h_over_dx = k.get_double("h_over_dx", 1.3);
-    // Below 1 a particle has too few neighbours for any SPH operator; above 3 the cost grows with no gain.
-    require_range(k, "h_over_dx", c.kernel.h_over_dx, 1.0, 3.0);
-    k.finish();
-  }
-  {
-    auto f = root.map("fluid");
-    c.fluid.density = f.get_double("density", 1000.0);
-    require_positive(f, "density", c.fluid.density);
-    c.fluid.viscosity = f.get_double("viscosity", 1.0e-6);
-    if (c.fluid.viscosity < 0.0) f.fail("viscosity", "must not be negative");
-    f.finish();
-  }
   std::vector<double> g(dim, 0.0);
   g[dim - 1] = -9.81;
   c.gravity = root.get_vector("gravity", dim, g);
   c.body_force = root.get_vector("body_force", dim, std::vector<double>(dim, 0.0));
   c.periodic = root.get_bool_vector("periodic", dim, std::vector<int>(dim, 0));
+  // The sections' scalar keys, from their one declaration each (case_keys.cpp).
+  std::map<std::string, YamlMapReader> sections;
+  read_declared_keys(root, c, sections);
   {
-    auto t = root.map("time");
-    c.time.end = t.require_double("end");
-    require_positive(t, "end", c.time.end);
-    c.time.output_interval = t.get_double("output_interval", c.time.end / 50.0);
-    require_positive(t, "output_interval", c.time.output_interval);
-    c.time.cfl = t.get_double("cfl", 0.25);
-    require_range(t, "cfl", c.time.cfl, 1e-6, 1.0);
-    c.time.viscous_number = t.get_double("viscous_number", 0.125);
-    require_range(t, "viscous_number", c.time.viscous_number, 1e-6, 0.5);
-    c.time.force_number = t.get_double("force_number", 0.25);
-    require_range(t, "force_number", c.time.force_number, 1e-6, 1.0);
-    c.time.dt_max = t.get_double("dt_max", 0.0);
-    if (c.time.dt_max < 0.0) t.fail("dt_max", "must not be negative (0 means no cap)");
-    c.time.dt_min = t.get_double("dt_min", 1.0e-9);
-    require_positive(t, "dt_min", c.time.dt_min);
-    t.finish();
-  }
-  {
-    auto fs = root.map("free_surface");
-    c.free_surface.threshold = fs.get_double("threshold", default_surface_threshold(dim));
-    require_range(fs, "threshold", c.free_surface.threshold, 0.0, static_cast<double>(dim));
-    c.free_surface.scan = fs.get_bool("scan", true);
-    fs.finish();
-  }
-  {
-    auto ps = root.map("pressure_solver");
-    c.pressure_solver.rtol = ps.get_double("rtol", 1.0e-8);
-    require_range(ps, "rtol", c.pressure_solver.rtol, 1e-15, 0.1);
-    c.pressure_solver.atol = ps.get_double("atol", 1.0e-50);
-    if (c.pressure_solver.atol < 0.0) ps.fail("atol", "must not be negative");
-    c.pressure_solver.max_iterations = static_cast<int>(ps.get_int("max_iterations", 1000));
-    if (c.pressure_solver.max_iterations < 1) ps.fail("max_iterations", "must be at least 1");
-    c.pressure_solver.reuse_preconditioner = static_cast<int>(ps.get_int("reuse_preconditioner", 5));
-    if (c.pressure_solver.reuse_preconditioner < 1 || c.pressure_solver.reuse_preconditioner > 1000)
-      ps.fail("reuse_preconditioner", "must be between 1 (rebuild every step) and 1000");
-    ps.finish();
-  }
-  {
-    auto w = root.map("wcsph");
-    c.wcsph.equation_of_state = w.get_choice("equation_of_state", "tait", {"tait", "linear"});
-    c.wcsph.sound_speed = w.get_double("sound_speed", 0.0);
-    if (c.wcsph.sound_speed < 0.0) w.fail("sound_speed", "must not be negative (0: 10 x the expected maximum speed)");
-    c.wcsph.expected_max_speed = w.get_double("expected_max_speed", 0.0);
-    if (c.wcsph.expected_max_speed < 0.0) w.fail("expected_max_speed", "must not be negative (0: sqrt(2 g H))");
-    c.wcsph.artificial_viscosity = w.get_double("artificial_viscosity", 0.02);
-    require_range(w, "artificial_viscosity", c.wcsph.artificial_viscosity, 0.0, 2.0);
-    c.wcsph.laminar_viscosity = w.get_bool("laminar_viscosity", true);
-    c.wcsph.density_diffusion = w.get_bool("density_diffusion", true);
-    c.wcsph.density_diffusion_coefficient = w.get_double("density_diffusion_coefficient", 0.1);
-    require_range(w, "density_diffusion_coefficient", c.wcsph.density_diffusion_coefficient, 0.0, 1.0);
-    c.wcsph.acoustic_cfl = w.get_double("acoustic_cfl", 0.25);
-    require_range(w, "acoustic_cfl", c.wcsph.acoustic_cfl, 1e-6, 1.0);
-    w.finish();
-  }
-  {
-    auto co = root.map("collision");
-    c.collision.enabled = co.get_bool("enabled", c.scheme == "isph");
-    c.collision.distance = co.get_double("distance", 0.8);
-    require_range(co, "distance", c.collision.distance, 0.0, 1.0);
-    c.collision.restitution = co.get_double("restitution", 0.2);
-    require_range(co, "restitution", c.collision.restitution, 0.0, 1.0);
-    co.finish();
-  }
-  {
-    auto sh = root.map("shifting");
-    c.shifting.enabled = sh.get_bool("enabled", false);
-    c.shifting.coefficient = sh.get_double("coefficient", 2.0);
-    require_range(sh, "coefficient", c.shifting.coefficient, 0.0, 100.0);
-    c.shifting.max_shift = sh.get_double("max_shift", 0.1);
-    require_range(sh, "max_shift", c.shifting.max_shift, 0.0, 0.5);
-    c.shifting.tensile_correction = sh.get_double("tensile_correction", 0.2);
-    require_range(sh, "tensile_correction", c.shifting.tensile_correction, 0.0, 1.0);
-    sh.finish();
-  }
-  {
-    auto nb = root.map("neighbours");
-    c.neighbours.reorder_interval = static_cast<int>(nb.get_int("reorder_interval", 10));
-    if (c.neighbours.reorder_interval < 0) nb.fail("reorder_interval", "must not be negative (0 disables)");
-    nb.finish();
-  }
-  {
-    auto dm = root.map("domain");
+    YamlMapReader& dm = sections.at("domain");
     c.domain.given = dm.has("min") || dm.has("max");
-    c.domain.outside = dm.get_choice("outside", "stop", {"stop", "delete"});
     if (c.domain.given) {
       c.domain.min = dm.require_vector("min", dim);
       c.domain.max = dm.require_vector("max", dim);
       for (int d = 0; d < dim; ++d)
         if (!(c.domain.max[d] > c.domain.min[d])) dm.fail("max", "must exceed 'min' in every component");
     }
-    dm.finish();
     for (int d = 0; d < dim; ++d)
       if (c.periodic[d] && !c.domain.given)
         root.fail("periodic", "axis " + std::to_string(d) +
                                   " is periodic, which needs 'domain' (min and max) to "
                                   "give the period");
   }
-  {
-    auto out = root.map("output");
-    c.output.frames = out.get_bool("frames", true);
-    c.output.probe_interval = out.get_double("probe_interval", 0.0);
-    if (c.output.probe_interval < 0.0) out.fail("probe_interval", "must not be negative (0: every step)");
-    out.finish();
-  }
+  for (const auto& [name, section] : sections) section.finish();
   read_geometry(root, c);
   read_probes(root, c);
   read_gauges(root, c);

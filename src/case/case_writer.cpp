@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "case/case.hpp"
+#include "case/case_keys.hpp"
 
 namespace isph {
 
@@ -33,19 +34,19 @@ const char* block_type_name(GeometryBlock::Type t) {
 std::string case_to_yaml(const Case& c) {
   YAML::Emitter e;
   e.SetDoublePrecision(15);  // enough to reproduce the run, short enough to read
+  // A section mapping holding its declared keys (case_keys.hpp).
+  const auto section = [&](const char* name) {
+    e << YAML::Key << name << YAML::Value << YAML::BeginMap;
+    write_declared_keys(name, c, e);
+    e << YAML::EndMap;
+  };
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << c.name;
   e << YAML::Key << "dimension" << YAML::Value << c.dimension;
   e << YAML::Key << "scheme" << YAML::Value << c.scheme;
   e << YAML::Key << "particle_spacing" << YAML::Value << c.particle_spacing;
-  e << YAML::Key << "kernel" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "type" << YAML::Value << c.kernel.type;
-  e << YAML::Key << "h_over_dx" << YAML::Value << c.kernel.h_over_dx;
-  e << YAML::EndMap;
-  e << YAML::Key << "fluid" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "density" << YAML::Value << c.fluid.density;
-  e << YAML::Key << "viscosity" << YAML::Value << c.fluid.viscosity;
-  e << YAML::EndMap;
+  section("kernel");
+  section("fluid");
   e << YAML::Key << "gravity" << YAML::Value;
   emit_vector(e, c.gravity);
   e << YAML::Key << "body_force" << YAML::Value;
@@ -53,49 +54,13 @@ std::string case_to_yaml(const Case& c) {
   e << YAML::Key << "periodic" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (int flag : c.periodic) e << (flag != 0);
   e << YAML::EndSeq;
-  e << YAML::Key << "time" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "end" << YAML::Value << c.time.end;
-  e << YAML::Key << "output_interval" << YAML::Value << c.time.output_interval;
-  e << YAML::Key << "cfl" << YAML::Value << c.time.cfl;
-  e << YAML::Key << "viscous_number" << YAML::Value << c.time.viscous_number;
-  e << YAML::Key << "force_number" << YAML::Value << c.time.force_number;
-  e << YAML::Key << "dt_max" << YAML::Value << c.time.dt_max;
-  e << YAML::Key << "dt_min" << YAML::Value << c.time.dt_min;
-  e << YAML::EndMap;
-  e << YAML::Key << "free_surface" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "threshold" << YAML::Value << c.free_surface.threshold;
-  e << YAML::Key << "scan" << YAML::Value << c.free_surface.scan;
-  e << YAML::EndMap;
-  e << YAML::Key << "pressure_solver" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "rtol" << YAML::Value << c.pressure_solver.rtol;
-  e << YAML::Key << "atol" << YAML::Value << c.pressure_solver.atol;
-  e << YAML::Key << "max_iterations" << YAML::Value << c.pressure_solver.max_iterations;
-  e << YAML::Key << "reuse_preconditioner" << YAML::Value << c.pressure_solver.reuse_preconditioner;
-  e << YAML::EndMap;
-  e << YAML::Key << "wcsph" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "equation_of_state" << YAML::Value << c.wcsph.equation_of_state;
-  e << YAML::Key << "sound_speed" << YAML::Value << c.wcsph.sound_speed;
-  e << YAML::Key << "expected_max_speed" << YAML::Value << c.wcsph.expected_max_speed;
-  e << YAML::Key << "artificial_viscosity" << YAML::Value << c.wcsph.artificial_viscosity;
-  e << YAML::Key << "laminar_viscosity" << YAML::Value << c.wcsph.laminar_viscosity;
-  e << YAML::Key << "density_diffusion" << YAML::Value << c.wcsph.density_diffusion;
-  e << YAML::Key << "density_diffusion_coefficient" << YAML::Value << c.wcsph.density_diffusion_coefficient;
-  e << YAML::Key << "acoustic_cfl" << YAML::Value << c.wcsph.acoustic_cfl;
-  e << YAML::EndMap;
-  e << YAML::Key << "collision" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "enabled" << YAML::Value << c.collision.enabled;
-  e << YAML::Key << "distance" << YAML::Value << c.collision.distance;
-  e << YAML::Key << "restitution" << YAML::Value << c.collision.restitution;
-  e << YAML::EndMap;
-  e << YAML::Key << "shifting" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "enabled" << YAML::Value << c.shifting.enabled;
-  e << YAML::Key << "coefficient" << YAML::Value << c.shifting.coefficient;
-  e << YAML::Key << "max_shift" << YAML::Value << c.shifting.max_shift;
-  e << YAML::Key << "tensile_correction" << YAML::Value << c.shifting.tensile_correction;
-  e << YAML::EndMap;
-  e << YAML::Key << "neighbours" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "reorder_interval" << YAML::Value << c.neighbours.reorder_interval;
-  e << YAML::EndMap;
+  section("time");
+  section("free_surface");
+  section("pressure_solver");
+  section("wcsph");
+  section("collision");
+  section("shifting");
+  section("neighbours");
   e << YAML::Key << "domain" << YAML::Value << YAML::BeginMap;
   if (c.domain.given) {
     e << YAML::Key << "min" << YAML::Value;
@@ -103,12 +68,9 @@ std::string case_to_yaml(const Case& c) {
     e << YAML::Key << "max" << YAML::Value;
     emit_vector(e, c.domain.max);
   }
-  e << YAML::Key << "outside" << YAML::Value << c.domain.outside;
+  write_declared_keys("domain", c, e);
   e << YAML::EndMap;
-  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "frames" << YAML::Value << c.output.frames;
-  e << YAML::Key << "probe_interval" << YAML::Value << c.output.probe_interval;
-  e << YAML::EndMap;
+  section("output");
   e << YAML::Key << "geometry" << YAML::Value << YAML::BeginSeq;
   for (const auto& g : c.geometry) {
     e << YAML::BeginMap;

@@ -101,15 +101,16 @@ double YamlMapReader::require_double(const std::string& key) {
   return to_double(key, n);
 }
 
-long long YamlMapReader::get_int(const std::string& key, long long fallback) {
+std::int64_t YamlMapReader::get_int(const std::string& key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
   const YAML::Node n = child(key);
   if (!n.IsDefined() || n.IsNull()) return fallback;
   const std::string s = scalar(key, n);
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   errno = 0;
   char* end = nullptr;
   const long long v = std::strtoll(s.c_str(), &end, 10);
   if (s.empty() || end != s.c_str() + s.size()) fail(key, "value '" + s + "' is not an integer");
-  if (errno == ERANGE) fail(key, "value '" + s + "' is out of range");
+  if (errno == ERANGE || v < lo || v > hi) fail(key, "value " + s + " is outside the accepted range " + range);
   return v;
 }
 

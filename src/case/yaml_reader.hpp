@@ -4,6 +4,7 @@
 // and what was expected. Values set from the command line (--set) are reported as "--set key" instead of a line.
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <set>
@@ -26,7 +27,8 @@ class YamlMapReader {
 
   double get_double(const std::string& key, double fallback);
   double require_double(const std::string& key);
-  long long get_int(const std::string& key, long long fallback);
+  /// An integer in [lo, hi], read exactly as a 64-bit value (no truncation), refused outside the range.
+  std::int64_t get_int(const std::string& key, std::int64_t fallback, std::int64_t lo, std::int64_t hi);
   bool get_bool(const std::string& key, bool fallback);
   std::string get_string(const std::string& key, const std::string& fallback);
   std::string require_string(const std::string& key);
