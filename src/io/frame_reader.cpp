@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/hdf5_element.hpp"
 
 namespace isph {
 
@@ -37,9 +38,9 @@ class FrameFile {
 
   bool has(const char* dataset) const { return H5Lexists(file_, dataset, H5P_DEFAULT) > 0; }
 
-  /// Read a dataset of `rows` x `columns` (columns 1: a 1-D dataset) into `out`, converting to `type`.
-  template <class T>
-  void read(const char* dataset, hid_t type, std::size_t rows, int columns, std::vector<T>& out) const {
+  /// Read a dataset of `rows` x `columns` (columns 1: a 1-D dataset) into `out` (room for rows x columns values of
+  /// `type`), converting to `type`.
+  void read(const char* dataset, hid_t type, std::size_t rows, int columns, void* out) const {
     if (!has(dataset)) fail(std::string("dataset '") + dataset + "' is missing");
     Handle d(H5Dopen2(file_, dataset, H5P_DEFAULT), H5Dclose);
     if (!d.ok()) fail(std::string("dataset '") + dataset + "' cannot be opened");
@@ -54,8 +55,7 @@ class FrameFile {
     Handle file_type(H5Dget_type(d.get()), H5Tclose);
     const H5T_class_t cls = H5Tget_class(file_type.get());
     if (cls != H5T_INTEGER && cls != H5T_FLOAT) fail(std::string("dataset '") + dataset + "' is not numeric");
-    out.resize(rows * static_cast<std::size_t>(columns));
-    if (rows > 0 && H5Dread(d.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    if (rows > 0 && H5Dread(d.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
       fail(std::string("dataset '") + dataset + "' cannot be read");
   }
 
@@ -109,60 +109,45 @@ FrameData<Dim> read_open_frame(hid_t file, const std::string& name) {
   // A frame claims its own size; refuse sizes that cannot be real before allocating for them.
   if (n > static_cast<std::size_t>(1) << 34) f.fail("claims " + std::to_string(n) + " particles");
   auto& p = out.particles;
-  std::vector<double> position, velocity;
-  f.read("position", H5T_NATIVE_DOUBLE, n, Dim, position);
-  f.read("velocity", H5T_NATIVE_DOUBLE, n, Dim, velocity);
-  std::vector<double> pressure, density, mass;
-  std::vector<std::int32_t> kind, group;
-  std::vector<std::int64_t> id;
-  std::vector<std::uint8_t> free_surface;
-  f.read("pressure", H5T_NATIVE_DOUBLE, n, 1, pressure);
-  f.read("density", H5T_NATIVE_DOUBLE, n, 1, density);
-  f.read("kind", H5T_NATIVE_INT32, n, 1, kind);
-  f.read("free_surface", H5T_NATIVE_UINT8, n, 1, free_surface);
-  f.read("id", H5T_NATIVE_INT64, n, 1, id);
-  std::vector<double> reference;
-  out.restartable = f.has("group") && f.has("mass") && f.has("reference_position");
+  p.resize_owned(n);
+  // Every field of the particle store under its own name (Particles::for_each_field): the schema's fields must be
+  // there; the restart extensions make the frame restartable only if all of them are.
+  bool has_restart_fields = true;
+  p.for_each_field([&](const char* field, FrameRole role, auto&) {
+    if (role == FrameRole::restart) has_restart_fields &= f.has(field);
+  });
+  p.for_each_field([&](const char* field, FrameRole role, auto& values) {
+    using T = typename std::decay_t<decltype(values)>::value_type;
+    if (role == FrameRole::schema || has_restart_fields)
+      f.read(field, Hdf5Element<T>::type(), n, Hdf5Element<T>::columns, hdf5_data(values));
+  });
+  out.restartable = has_restart_fields;
   if (out.restartable) {
-    f.read("group", H5T_NATIVE_INT32, n, 1, group);
-    f.read("mass", H5T_NATIVE_DOUBLE, n, 1, mass);
-    f.read("reference_position", H5T_NATIVE_DOUBLE, n, Dim, reference);
     out.restartable &= f.attribute("next_frame", H5T_NATIVE_INT64, out.state.next_frame, false);
     out.restartable &= f.attribute("next_output", H5T_NATIVE_DOUBLE, out.state.next_output, false);
     out.restartable &= f.attribute("next_probe", H5T_NATIVE_DOUBLE, out.state.next_probe, false);
     std::int32_t checkpoint = 0;
     f.attribute("checkpoint", H5T_NATIVE_INT32, checkpoint, false);
     out.state.checkpoint = checkpoint != 0;
+  } else {
+    // What add() gives a particle generated at this position: no group, no mass, reference = position.
+    std::fill(p.group.begin(), p.group.end(), -1);
+    p.reference = p.position;
   }
   std::unordered_set<std::int64_t> seen;
   seen.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    Vec<Dim> x, u;
-    for (int d = 0; d < Dim; ++d) {
-      x[d] = position[i * Dim + d];
-      u[d] = velocity[i * Dim + d];
-    }
-    if (!x.allFinite() || !u.allFinite() || !std::isfinite(pressure[i]) || !std::isfinite(density[i]) ||
-        !(density[i] > 0.0))
-      f.fail("particle id " + std::to_string(id[i]) + " has a non-finite position, velocity, pressure or density");
-    if (kind[i] < 0 || kind[i] > 2)
-      f.fail("particle id " + std::to_string(id[i]) + " has unknown kind " + std::to_string(kind[i]));
-    if (!seen.insert(id[i]).second) f.fail("particle id " + std::to_string(id[i]) + " appears twice");
-    const double m = out.restartable ? mass[i] : 0.0;
-    if (out.restartable && !(m > 0.0 && std::isfinite(m)))
-      f.fail("particle id " + std::to_string(id[i]) + " has a non-positive mass");
-    const std::int32_t g = out.restartable ? group[i] : -1;
-    if (out.restartable && ((kind[i] == 0) != (g < 0)))
-      f.fail("particle id " + std::to_string(id[i]) + " has a wall group inconsistent with its kind");
-    p.add(x, static_cast<Kind>(kind[i]), g, m, density[i], id[i]);
-    p.velocity.back() = u;
-    p.pressure.back() = pressure[i];
-    p.free_surface.back() = free_surface[i] ? 1 : 0;
-    if (out.restartable) {
-      for (int d = 0; d < Dim; ++d) p.reference.back()[d] = reference[i * Dim + d];
-      if (!p.reference.back().allFinite())
-        f.fail("particle id " + std::to_string(id[i]) + " has a non-finite reference position");
-    }
+    const std::string particle = "particle id " + std::to_string(p.id[i]);
+    if (!p.position[i].allFinite() || !p.velocity[i].allFinite() || !std::isfinite(p.pressure[i]) ||
+        !std::isfinite(p.density[i]) || !(p.density[i] > 0.0))
+      f.fail(particle + " has a non-finite position, velocity, pressure or density");
+    if (p.kind[i] < 0 || p.kind[i] > 2) f.fail(particle + " has unknown kind " + std::to_string(p.kind[i]));
+    if (!seen.insert(p.id[i]).second) f.fail(particle + " appears twice");
+    p.free_surface[i] = p.free_surface[i] ? 1 : 0;
+    if (!out.restartable) continue;
+    if (!(p.mass[i] > 0.0 && std::isfinite(p.mass[i]))) f.fail(particle + " has a non-positive mass");
+    if ((p.kind[i] == 0) != (p.group[i] < 0)) f.fail(particle + " has a wall group inconsistent with its kind");
+    if (!p.reference[i].allFinite()) f.fail(particle + " has a non-finite reference position");
   }
   return out;
 }

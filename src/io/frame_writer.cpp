@@ -6,10 +6,12 @@
 
 #include <cstdio>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.hpp"
 #include "io/file_sync.hpp"
+#include "io/hdf5_element.hpp"
 
 namespace isph {
 
@@ -111,18 +113,11 @@ FrameInfo write_frame(const std::string& dir, const std::string& name, const Par
     H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE);
 
     DatasetWriter w(file.get(), dxpl.get(), tmp_path, n_global, offset, n_local);
-    // Eigen fixed-size vectors are contiguous doubles, so N x Dim arrays are written in place.
-    static_assert(sizeof(Vec<Dim>) == Dim * sizeof(double), "Vec must be packed");
-    w.write("position", H5T_NATIVE_DOUBLE, p.position.data()->data(), Dim);
-    w.write("velocity", H5T_NATIVE_DOUBLE, p.velocity.data()->data(), Dim);
-    w.write("pressure", H5T_NATIVE_DOUBLE, p.pressure.data(), 1);
-    w.write("density", H5T_NATIVE_DOUBLE, p.density.data(), 1);
-    w.write("kind", H5T_NATIVE_INT32, p.kind.data(), 1);
-    w.write("free_surface", H5T_NATIVE_UINT8, p.free_surface.data(), 1);
-    w.write("id", H5T_NATIVE_INT64, p.id.data(), 1);
-    w.write("group", H5T_NATIVE_INT32, p.group.data(), 1);
-    w.write("mass", H5T_NATIVE_DOUBLE, p.mass.data(), 1);
-    w.write("reference_position", H5T_NATIVE_DOUBLE, p.reference.data()->data(), Dim);
+    // Every field of the particle store, under its own name (Particles::for_each_field).
+    p.for_each_field([&](const char* field, FrameRole, const auto& values) {
+      using T = typename std::decay_t<decltype(values)>::value_type;
+      w.write(field, Hdf5Element<T>::type(), hdf5_data(values), Hdf5Element<T>::columns);
+    });
     write_attribute(file.get(), "time", H5T_NATIVE_DOUBLE, time, tmp_path);
     write_attribute(file.get(), "step", H5T_NATIVE_INT64, static_cast<std::int64_t>(step), tmp_path);
     write_attribute(file.get(), "dimension", H5T_NATIVE_INT32, static_cast<std::int32_t>(Dim), tmp_path);

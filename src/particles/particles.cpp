@@ -10,27 +10,36 @@ template <int Dim>
 void Particles<Dim>::add(const Vec<Dim>& x, Kind k, std::int32_t group_index, double particle_mass, double rho,
                          std::int64_t particle_id) {
   assert(n_ghost() == 0);
-  position.push_back(x);
-  velocity.push_back(Vec<Dim>::Zero());
-  pressure.push_back(0.0);
-  density.push_back(rho);
-  mass.push_back(particle_mass);
-  kind.push_back(static_cast<std::int32_t>(k));
-  group.push_back(group_index);
-  id.push_back(particle_id);
-  free_surface.push_back(0);
-  reference.push_back(x);
+  // Every field gets an entry (zero unless set below), so a new field needs no line here.
+  for_each_field([](const char*, FrameRole, auto& field) {
+    field.push_back(zero_value<typename std::decay_t<decltype(field)>::value_type>());
+  });
+  position.back() = x;
+  density.back() = rho;
+  mass.back() = particle_mass;
+  kind.back() = static_cast<std::int32_t>(k);
+  group.back() = group_index;
+  id.back() = particle_id;
+  reference.back() = x;
   n_owned_ = size();
 }
 
 template <int Dim>
+void Particles<Dim>::resize_owned(std::size_t n) {
+  for_each_field([n](const char*, FrameRole, auto& field) {
+    field.resize(n, zero_value<typename std::decay_t<decltype(field)>::value_type>());
+  });
+  n_owned_ = n;
+}
+
+template <int Dim>
 void Particles<Dim>::remove_ghosts() {
-  for_each_field([n = n_owned_](auto& field) { field.resize(n); });
+  for_each_field([n = n_owned_](const char*, FrameRole, auto& field) { field.resize(n); });
 }
 
 template <int Dim>
 void Particles<Dim>::add_ghost(std::size_t source, const Vec<Dim>& x) {
-  for_each_field([source](auto& field) { field.push_back(field[source]); });
+  for_each_field([source](const char*, FrameRole, auto& field) { field.push_back(field[source]); });
   position.back() = x;
 }
 
@@ -38,7 +47,7 @@ template <int Dim>
 void Particles<Dim>::permute(const std::vector<std::int32_t>& order) {
   ISPH_VERIFY(n_ghost() == 0 && order.size() == size(),
               "permute: " << order.size() << " indices for " << size() << " particles, " << n_ghost() << " ghosts");
-  for_each_field([&order](auto& field) {
+  for_each_field([&order](const char*, FrameRole, auto& field) {
     auto old = field;
     for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
   });
@@ -49,7 +58,7 @@ std::size_t Particles<Dim>::compact(const std::vector<char>& keep) {
   ISPH_VERIFY(n_ghost() == 0 && keep.size() == size(),
               "compact: " << keep.size() << " flags for " << size() << " particles, " << n_ghost() << " ghosts");
   std::size_t dropped = 0;
-  for_each_field([&keep, &dropped](auto& field) {
+  for_each_field([&keep, &dropped](const char*, FrameRole, auto& field) {
     std::size_t w = 0;
     for (std::size_t r = 0; r < field.size(); ++r)
       if (keep[r]) field[w++] = field[r];

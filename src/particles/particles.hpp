@@ -12,6 +12,7 @@
 // Every field is listed once in for_each_field(), so resizing, permuting (reordering by cell) and ghost copies
 // can never forget one.
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "core/vec.hpp"
@@ -22,6 +23,20 @@ enum class Kind : std::int32_t { fluid = 0, fixed_wall = 1, moving_wall = 2 };
 
 inline bool is_wall(std::int32_t k) { return k != static_cast<std::int32_t>(Kind::fluid); }
 inline bool is_fluid(std::int32_t k) { return k == static_cast<std::int32_t>(Kind::fluid); }
+
+/// How a field appears in a frame file (docs/output.md): part of the schema other tools read, or one of the
+/// documented extensions that make a frame a restart point.
+enum class FrameRole { schema, restart };
+
+/// The value a new entry of a field starts with: zero (Eigen vectors are not zero-initialised by default).
+template <class T>
+T zero_value() {
+  if constexpr (std::is_arithmetic_v<T>) {
+    return T(0);
+  } else {
+    return T::Zero();
+  }
+}
 
 template <int Dim>
 class Particles {
@@ -38,19 +53,16 @@ class Particles {
   std::vector<std::uint8_t> free_surface;
   std::vector<Vec<Dim>> reference;  ///< walls: position at t = 0, which a prescribed motion maps to r(t)
 
-  /// Apply `f` to every field array. Adding a field means adding it here and nowhere else.
+  /// Apply f(name, role, array) to every field array. This is the one list of fields: resizing, permuting
+  /// (reordering by cell), ghost copies, add(), and the frame writer and reader (where `name` is the dataset name)
+  /// all go through it, so adding a field means adding it here and nowhere else.
   template <class F>
   void for_each_field(F&& f) {
-    f(position);
-    f(velocity);
-    f(pressure);
-    f(density);
-    f(mass);
-    f(kind);
-    f(group);
-    f(id);
-    f(free_surface);
-    f(reference);
+    visit_fields(*this, f);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    visit_fields(*this, f);
   }
 
   std::size_t size() const { return id.size(); }
@@ -73,9 +85,27 @@ class Particles {
   /// Keep only the owned particles for which keep[i] is true (no ghosts allowed); returns how many were dropped.
   std::size_t compact(const std::vector<char>& keep);
 
+  /// Make every field n entries long and all of them owned, with no ghosts (a frame reader then fills the fields;
+  /// new entries are zero).
+  void resize_owned(std::size_t n);
+
   std::size_t count_kind(Kind k) const;
 
  private:
+  template <class Self, class F>
+  static void visit_fields(Self& self, F& f) {
+    f("position", FrameRole::schema, self.position);
+    f("velocity", FrameRole::schema, self.velocity);
+    f("pressure", FrameRole::schema, self.pressure);
+    f("density", FrameRole::schema, self.density);
+    f("kind", FrameRole::schema, self.kind);
+    f("free_surface", FrameRole::schema, self.free_surface);
+    f("id", FrameRole::schema, self.id);
+    f("group", FrameRole::restart, self.group);
+    f("mass", FrameRole::restart, self.mass);
+    f("reference_position", FrameRole::restart, self.reference);
+  }
+
   std::size_t n_owned_ = 0;
 };
 
