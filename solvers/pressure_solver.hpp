@@ -8,19 +8,8 @@
 // PETSC_COMM_WORLD with global row numbers, preallocated exactly from the row lengths of the assembled system.
 // The previous step's pressure is the initial guess. A solve that does not converge is an error.
 //
-// Reusing the preconditioner. Particles move a fraction of dx per step, so the PPE matrix changes slowly while
-// its row order stays fixed between reorders; a BoomerAMG hierarchy built for an earlier step's matrix is still a
-// good (symmetric positive definite) preconditioner for CG on the current one. With
-// `pressure_solver.reuse_preconditioner: k` the hierarchy is rebuilt (PCSetUp) only
-//   * at the first solve, when the number of unknowns changes, and when the particles were reordered by cell
-//     (the row order changed: the old hierarchy would precondition a permuted matrix);
-//   * after k solves with the same hierarchy;
-//   * when the last solve took more than 1.5 x + 2 the iterations of the solve right after the last rebuild
-//     (the matrix has drifted too far from the one the hierarchy was built for);
-//   * after every frame (invalidate_preconditioner()), so that a run restarted from a frame rebuilds at the same
-//     step as the uninterrupted run did and the two stay bitwise identical (docs/usage.md);
-//   * and once more, before the run gives up, when a solve with a reused hierarchy does not converge.
-// The Krylov iterations always use the current matrix, so the converged pressure meets the same tolerance.
+// The BoomerAMG hierarchy is reused for up to `pressure_solver.reuse_preconditioner` solves and rebuilt at the
+// events needs_setup() lists; why that is safe and what it saves is in docs/theory.md ("The ISPH step", item 3).
 #include <petscksp.h>
 
 #include <cstdint>
@@ -66,7 +55,10 @@ class PressureSolver {
   void resize_vectors(const PpeSystem& sys);
   /// ISPH_VERIFY the sizes and column range of what is handed to PETSc.
   void check_system(const PpeSystem& sys, const std::vector<PetscScalar>& p) const;
-  /// Whether this solve must rebuild the preconditioner (see above).
+  /// Whether this solve must rebuild the preconditioner: at the first solve, when the number of unknowns changes,
+  /// after a reorder (the row order changed), after `reuse_preconditioner` solves, after a frame
+  /// (invalidate_preconditioner), or when the last solve took more than 1.5 x + 2 the iterations of the first
+  /// solve after the last rebuild (the matrix drifted too far from the one the hierarchy was built for).
   bool needs_setup(const PpeSystem& sys) const;
 
   MPI_Comm comm_;

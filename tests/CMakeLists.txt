@@ -79,6 +79,8 @@ isph_add_test(test_case_reader SOURCES test_case_reader.cpp LABELS unit)
 isph_add_test(test_case_keys SOURCES test_case_keys.cpp LABELS unit)
 target_compile_definitions(test_case_keys PRIVATE ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 isph_add_test(test_motion SOURCES test_motion.cpp LABELS unit)
+isph_add_test(test_isph_stages SOURCES test_isph_stages.cpp LABELS unit)
+isph_add_test(test_equation_of_state SOURCES test_equation_of_state.cpp LABELS unit)
 
 # The C++ style of .clang-format (tools/format applies it): CI fails on a file that drifts from it.
 find_program(ISPH_CLANG_FORMAT clang-format)

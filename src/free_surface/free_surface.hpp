@@ -32,7 +32,7 @@ struct FreeSurfaceFields {
   std::vector<double> div_r;     ///< divergence of position, per owned particle (walls: Dim)
   std::vector<Vec<Dim>> normal;  ///< outward unit normal (zero where undefined)
   /// Kernel-gradient correction L_i = M_i^{-1} (sph_operators.hpp) of every owned particle, from the same sums;
-  /// the ISPH divergence and pressure gradient reuse it at the same positions.
+  /// the ISPH pressure gradient reuses it at the same positions (the divergence in the PPE source is uncorrected).
   std::vector<Mat<Dim>> correction;
 };
 
