@@ -218,7 +218,9 @@ std::int64_t Decomposition<Dim>::migrate(Particles<Dim>& p, std::vector<double>*
 
   // One message per peer: the fields one after the other (for_each_field order), then the carried values.
   std::size_t record = carried ? sizeof(double) : 0;
-  p.for_each_field([&record](auto& field) { record += sizeof(typename std::decay_t<decltype(field)>::value_type); });
+  p.for_each_field([&record](const char*, FrameRole, auto& field) {
+    record += sizeof(typename std::decay_t<decltype(field)>::value_type);
+  });
   std::vector<char> out(leaving.size() * record);
   std::vector<Message> send_messages, receive_messages;
   for (std::size_t k = 0; k < sends.ranks.size(); ++k) {
@@ -226,7 +228,7 @@ std::int64_t Decomposition<Dim>::migrate(Particles<Dim>& p, std::vector<double>*
     const std::size_t begin = first[q], count = first[q + 1] - first[q];
     char* at = out.data() + begin * record;
     send_messages.push_back({q, at, count * record});
-    p.for_each_field([&](auto& field) {
+    p.for_each_field([&](const char*, FrameRole, auto& field) {
       using T = typename std::decay_t<decltype(field)>::value_type;
       for (std::size_t m = 0; m < count; ++m, at += sizeof(T)) std::memcpy(at, &field[leaving[begin + m]], sizeof(T));
     });
@@ -264,7 +266,7 @@ std::int64_t Decomposition<Dim>::migrate(Particles<Dim>& p, std::vector<double>*
   std::size_t offset = base;
   for (std::size_t k = 0; k < receives.ranks.size(); ++k) {
     const auto count = static_cast<std::size_t>(receives.counts[k]);
-    p.for_each_field([&](auto& field) {
+    p.for_each_field([&](const char*, FrameRole, auto& field) {
       using T = typename std::decay_t<decltype(field)>::value_type;
       for (std::size_t m = 0; m < count; ++m, at += sizeof(T))
         std::memcpy(static_cast<void*>(&field[offset + m]), at, sizeof(T));

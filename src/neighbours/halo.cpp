@@ -129,7 +129,7 @@ void Halo<Dim>::build(Particles<Dim>& p, const Decomposition<Dim>& d, const Owne
 
   // Copy every field, positions with their shifts.
   p.resize_ghosts(source_.size());
-  p.for_each_field([&](auto& field) {
+  p.for_each_field([&](const char*, FrameRole, auto& field) {
     if (static_cast<const void*>(&field) == static_cast<const void*>(&p.position)) return;
     update(field, n);
   });
