@@ -63,9 +63,13 @@ PressureSolver::~PressureSolver() {
 }
 
 void PressureSolver::resize_vectors(const PpeSystem& sys) {
-  if (sys.n_local == n_local_ && sys.n_global == n_global_) return;
-  // The set of unknowns changed size (walls got wet or dry): the KSP and its preconditioner start afresh, keeping
-  // their type and options.
+  // Decided together: with several processes the local row counts change at a migration while the global count
+  // stays, and every call below is collective.
+  int changed = sys.n_local != n_local_ || sys.n_global != n_global_;
+  MPI_Allreduce(MPI_IN_PLACE, &changed, 1, MPI_INT, MPI_LOR, comm_);
+  if (!changed) return;
+  // The set of unknowns changed size (walls got wet or dry) or moved between processes: the KSP and its
+  // preconditioner start afresh, keeping their type and options.
   if (n_global_ >= 0) {
     ISPH_PETSC(KSPReset(ksp_));
     // KSPReset also drops what KSPSetFromOptions attached (viewers such as -ppe_ksp_view): apply it again.

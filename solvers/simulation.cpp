@@ -211,10 +211,41 @@ class Simulation {
     }
   }
 
+  /// The decomposition over the run (docs/output.md, summary.json extensions): every value the same on all ranks.
+  nlohmann::ordered_json partition_summary() const {
+    const auto& comm = system_.comm;
+    const PartitionStats& st = system_.partition_stats();
+    const auto& options = system_.decomposition().options();
+    const double updates = static_cast<double>(std::max<std::int64_t>(st.updates, 1));
+    const std::vector<std::int64_t> ghosts = comm.all_gather(std::vector<std::int64_t>{st.remote_ghosts});
+    const std::vector<std::int64_t> peak = comm.all_gather(std::vector<std::int64_t>{st.max_remote_ghosts});
+    nlohmann::ordered_json per_rank = nlohmann::ordered_json::array();
+    for (const std::int64_t g : ghosts) per_rank.push_back(static_cast<double>(g) / updates);
+    const std::vector<std::int64_t> owned =
+        comm.all_gather(std::vector<std::int64_t>{static_cast<std::int64_t>(system_.n_owned())});
+    return {{"method", "hilbert"},
+            {"rebalance_threshold", options.rebalance_threshold},
+            {"wall_weight", options.wall_weight},
+            {"migration_steps", st.checks},
+            {"rebalances", st.rebalances},
+            {"migrated_particles", st.migrated},
+            {"imbalance_mean", st.checks ? st.imbalance_sum / static_cast<double>(st.checks) : 1.0},
+            {"imbalance_max", st.checks ? st.imbalance_max : 1.0},
+            {"ghosts_per_step", comm.sum(st.remote_ghosts) / updates},
+            {"ghosts_per_step_per_rank", per_rank},
+            {"ghosts_max_per_rank", peak},
+            {"owned_at_end", owned}};
+  }
+
   void write_summary(std::int64_t steps, double wall) const {
     const auto& comm = system_.comm;
     nlohmann::ordered_json stages = nlohmann::ordered_json::object();
-    for (const auto& [name, seconds] : log_.totals()) stages[name] = comm.max(seconds);
+    nlohmann::ordered_json stages_per_rank = nlohmann::ordered_json::object();
+    for (const auto& [name, seconds] : log_.totals()) {
+      stages[name] = comm.max(seconds);
+      stages_per_rank[name] = comm.all_gather(std::vector<double>{seconds});
+    }
+    const nlohmann::ordered_json partition = partition_summary();
     const nlohmann::ordered_json summary = {
         {"case", case_.name},
         {"scheme", scheme_->name()},
@@ -228,6 +259,8 @@ class Simulation {
         {"pressure_solver", scheme_->solver_description()},
         {"stage_seconds", stages},
         {"n_processes", comm.size()},
+        {"stage_seconds_per_rank", stages_per_rank},
+        {"partition", partition},
         {"deleted_particles", n_deleted_},
         {"restarted_from", restart_from_},
         {"isph_version", version_string}};

@@ -116,3 +116,4 @@ isph_validation_test(hydrostatic_10s_narrow hydrostatic cases/hydrostatic.yaml
                      CHECK_ARGS "0.5")
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/waves.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/parallel.cmake)

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Runs on several MPI ranks and their checks (tests/integration/parallel.cmake, check_parallel.py).
+#   parallel_check.sh MODE MPIEXEC PYTHON ISPH WORK CASE [isph args...]
+# with, in the environment, N (ranks), and per mode:
+#   reference   WORK/serial (1 rank) and WORK/reference (1 rank with $PERTURB added: rtol/100 for ISPH, another
+#               reorder interval for WCSPH), the two runs every `same` check compares with
+#   same        WORK/np$N on N ranks, then check_parallel.py same-$SCHEME against WORK/serial over $FIELDS
+#   conserved   WORK/np$N on N ranks, then check_parallel.py conserved
+#   restart     WORK/restart$N-$M: on N ranks to $T1, then --restart on M ranks to the end given in the isph args;
+#               then check_parallel.py same-$SCHEME against WORK/serial over $FIELDS
+set -euo pipefail
+mode=$1 mpiexec=$2 python=$3 isph=$4 work=$5 case=$6
+shift 6
+check="$(cd "$(dirname "$0")" && pwd)/check_parallel.py"
+mkdir -p "$work"
+
+run() {  # run RANKS OUT [isph args...]: a fresh run into OUT, the log in OUT.log
+  local n=$1 out=$2
+  shift 2
+  rm -rf "$out"
+  "$mpiexec" --oversubscribe -np "$n" "$isph" run "$case" --out "$out" "$@" > "$out.log" 2>&1 ||
+    { echo "FAIL: the run on $n rank(s) failed:"; tail -20 "$out.log"; exit 1; }
+  tail -1 "$out.log"
+}
+
+case "$mode" in
+reference)
+  run 1 "$work/serial" "$@"
+  # shellcheck disable=SC2086
+  run 1 "$work/reference" "$@" $PERTURB
+  ;;
+same)
+  run "$N" "$work/np$N" "$@"
+  # shellcheck disable=SC2086
+  "$python" "$check" "same-$SCHEME" "$work/serial" "$work/reference" "$work/np$N" $FIELDS
+  ;;
+conserved)
+  run "$N" "$work/np$N" "$@"
+  "$python" "$check" conserved "$work/np$N" "$N"
+  ;;
+restart)
+  out="$work/restart$N-$M"
+  run "$N" "$out" "$@" --set "time.end=$T1"
+  "$mpiexec" --oversubscribe -np "$M" "$isph" run "$case" --restart "$out" "$@" > "$out.restart.log" 2>&1 ||
+    { echo "FAIL: the restart on $M rank(s) failed:"; tail -20 "$out.restart.log"; exit 1; }
+  grep -q "restarted from .*frame_" "$out.restart.log" || { echo "FAIL: not restarted"; cat "$out.restart.log"; exit 1; }
+  grep -q "$M process(es)" "$out.restart.log" || { echo "FAIL: the restart did not run on $M ranks"; exit 1; }
+  tail -1 "$out.restart.log"
+  # shellcheck disable=SC2086
+  "$python" "$check" "same-$SCHEME" "$work/serial" "$work/reference" "$out" $FIELDS
+  ;;
+*)
+  echo "unknown mode $mode"; exit 2
+  ;;
+esac
