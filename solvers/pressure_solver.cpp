@@ -76,6 +76,7 @@ void PressureSolver::resize_vectors(const PpeSystem& sys) {
     ISPH_PETSC(KSPSetFromOptions(ksp_));
   }
   set_up_ = false;
+  if (a_) ISPH_PETSC(MatDestroy(&a_));
   if (x_) ISPH_PETSC(VecDestroy(&x_));
   if (b_) ISPH_PETSC(VecDestroy(&b_));
   ISPH_PETSC(VecCreateMPI(comm_, sys.n_local, sys.n_global, &b_));
@@ -106,7 +107,6 @@ void PressureSolver::build_matrix(const PpeSystem& sys) {
     finish_matrix(sys);
     return;
   }
-  if (a_) ISPH_PETSC(MatDestroy(&a_));
   // Exact preallocation: count each row's columns inside and outside this process's diagonal block.
   std::vector<PetscInt> d_nnz(sys.n_local), o_nnz(sys.n_local);
   const PetscInt lo = sys.row_start, hi = sys.row_start + sys.n_local;
@@ -116,11 +116,15 @@ void PressureSolver::build_matrix(const PpeSystem& sys) {
     d_nnz[r] = std::min(d, sys.n_local);
     o_nnz[r] = std::min(o, sys.n_global - sys.n_local);
   }
-  ISPH_PETSC(MatCreate(comm_, &a_));
-  ISPH_PETSC(MatSetSizes(a_, sys.n_local, sys.n_local, sys.n_global, sys.n_global));
-  ISPH_PETSC(MatSetType(a_, MATAIJ));
-  ISPH_PETSC(MatSeqAIJSetPreallocation(a_, 0, d_nnz.data()));
-  ISPH_PETSC(MatMPIAIJSetPreallocation(a_, 0, d_nnz.data(), 0, o_nnz.data()));
+  // One matrix object for as long as the size stays (resize_vectors destroys it): preallocating it again frees the
+  // previous step's arrays before allocating the new ones. A new object per step would hold two matrices at once
+  // while the KSP still references the old one (docs/benchmarks.md, memory).
+  if (!a_) {
+    ISPH_PETSC(MatCreate(comm_, &a_));
+    ISPH_PETSC(MatSetSizes(a_, sys.n_local, sys.n_local, sys.n_global, sys.n_global));
+    ISPH_PETSC(MatSetType(a_, MATAIJ));
+  }
+  ISPH_PETSC(MatXAIJSetPreallocation(a_, 1, d_nnz.data(), o_nnz.data(), nullptr, nullptr));
   // A mistake in the counts above must show up as an error, not as a silent slow re-allocation.
   ISPH_PETSC(MatSetOption(a_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   for (PetscInt r = 0; r < sys.n_local; ++r) {
