@@ -16,6 +16,9 @@ from . import ROOT, STAGES
 
 # A run counts as taken "under load" when other processes used more than this many cores on average meanwhile.
 LOAD_LIMIT = 0.15
+# The MPI targets of the parallel issue: strong-scaling speed-up 1 -> 2 ranks at 640k particles, and peak memory.
+STRONG_TARGET = 1.7
+MEMORY_TARGET_BYTES = 1536
 # Quoted in the issue, not measured here.
 DUALSPHYSICS_SECONDS = 321.0
 PYSPH_SECONDS = 165.0
@@ -215,6 +218,7 @@ def _how_to_run(w):
     w("- [Where the time goes](#where-the-time-goes)")
     w("- [One or two threads](#one-or-two-threads)")
     w("- [Time to solution: the classic dam break](#time-to-solution-the-classic-dam-break)")
+    w("- [Parallel runs (MPI)](#parallel-runs-mpi)")
     w("- [Method](#method)")
     w("- [Levers](#levers)")
     w("")
@@ -225,6 +229,8 @@ def _how_to_run(w):
     w("                       # 1 vs 2 threads at 160k, the classic dam break with 1 and 2 threads; rewrites this page")
     w("tools/bench --quick    # the two smallest sizes only, no classic run (a few minutes): tests the pipeline")
     w("tools/bench --classic  # only the classic dam break (time to solution)")
+    w("tools/bench --parallel # only the MPI runs: strong and weak scaling 1 -> 2 ranks at 640k particles, the classic")
+    w("                       # dam break on 1 and 2 ranks (tools/benchmarks/parallel.py)")
     w("tools/bench --report   # only re-render this page and the plots from out/bench/*.json")
     w("tools/bench --help     # options: --sizes, --warmup, --steps, --petsc '-ppe_...', --set key=value, --out,")
     w("                       # --no-build, --no-doc")
@@ -478,6 +484,109 @@ def _classic(w, classic):
         w("")
 
 
+def _parallel(w, par):
+    w("## Parallel runs (MPI)")
+    w("")
+    if not par:
+        w("Not measured yet: `tools/bench --parallel`.")
+        w("")
+        return
+    w(f"`{par['command']}`, {par['started']} to {par['finished']}; load average {par['loadavg_before'][0]:.2f} "
+      f"before, {par['loadavg_after'][0]:.2f} after.")
+    w("")
+    _machine_lines(w, par["machine"], par["build"])
+    w("")
+    w("One MPI process per rank, one OpenMP thread each (`mpirun -np R`, Open MPI's shared-memory transport). The")
+    w("particles are partitioned along a Hilbert curve into ranges of equal weight (docs/parallel.md); the PPE is one")
+    w("PETSc matrix over all ranks, BoomerAMG runs on all of them. Seconds per step are rank 0's `log.csv`")
+    w("`step_seconds` (every rank takes part in the collectives of a step, so they are the step's wall time); the")
+    w("stage columns are each rank's own clock (`summary.json` `stage_seconds_per_rank`), as in the size sweep run B")
+    w("minus run A, per step. *Ghosts* are the particles received from other ranks at each neighbour update (the")
+    w("halo volume; every `Halo::update` of a double field moves 8 bytes per ghost); *imbalance* is the largest rank")
+    w("weight over the mean, at the migration steps.")
+    w("")
+    strong = par.get("strong", [])
+    if strong:
+        base = next((r for r in strong if r["ranks"] == 1), None)
+        w(f"### Strong scaling, {fmt_n(strong[0]['n_particles'])} particles")
+        w("")
+        w("| ranks | s per step | speed-up | efficiency | us per particle-step | PPE iterations | ghosts per step | "
+          "imbalance mean (max) | rebalances | peak RSS, largest rank (MiB) | other load |")
+        w("|---|---|---|---|---|---|---|---|---|---|---|")
+        for r in strong:
+            sp = base["seconds_per_step"] / r["seconds_per_step"] if base else None
+            speedup = "" if sp is None else f"{sp:.2f} x"
+            efficiency = "" if sp is None else f"{100 * sp / r['ranks']:.0f} %"
+            mark = " †" if r.get("other_load_cores", 0) > LOAD_LIMIT else ""
+            w(f"| {r['ranks']} | {r['seconds_per_step']:.3f} | {speedup} | "
+              f"{efficiency} | {us(r['seconds_per_particle_step'])} | "
+              f"{r['ppe_iterations_mean']:.2f} | {r['ghosts_per_step']:.0f} | {r['imbalance_mean']:.3f} "
+              f"({r['imbalance_max']:.3f}) | {r['rebalances']} | {r['peak_rss_bytes_largest_rank'] / 2**20:.0f} | "
+              f"{r['other_load_cores']:.2f}{mark} |")
+        w("")
+        w("Stage seconds per step on each rank (the spread between ranks is the imbalance of that stage):")
+        w("")
+        stages = [s for s in STAGES if any(s in r["stage_seconds_per_step_per_rank"] for r in strong)]
+        w("| ranks | rank | " + " | ".join(stages) + " |")
+        w("|---|---|" + "---|" * len(stages))
+        for r in strong:
+            per = r["stage_seconds_per_step_per_rank"]
+            for k in range(r["ranks"]):
+                w(f"| {r['ranks']} | {k} | " + " | ".join(f"{per[s][k]:.3f}" if s in per else "" for s in stages) + " |")
+        w("")
+    weak = par.get("weak", [])
+    if len(weak) == 2:
+        one, many = weak
+        eff = one["seconds_per_step"] / many["seconds_per_step"]
+        w(f"### Weak scaling, {fmt_n(one['n_particles'])} particles per rank")
+        w("")
+        w("| ranks | particles | s per step | efficiency | ghosts per step | other load |")
+        w("|---|---|---|---|---|---|")
+        for r, e in ((one, 1.0), (many, eff)):
+            w(f"| {r['ranks']} | {fmt_n(r['n_particles'])} | {r['seconds_per_step']:.3f} | {100 * e:.0f} % | "
+              f"{r['ghosts_per_step']:.0f} | {r['other_load_cores']:.2f} |")
+        w("")
+    classics = par.get("classic", [])
+    if classics:
+        w("### Time to solution on several ranks: the classic dam break")
+        w("")
+        w("| ranks | wall time (s) | time loop (s) | steps | PPE iterations mean (max) | ghosts per step | "
+          "imbalance mean | peak RSS, largest rank (MiB) | other load |")
+        w("|---|---|---|---|---|---|---|---|---|")
+        for r in classics:
+            mark = " †" if r.get("other_load_cores", 0) > LOAD_LIMIT else ""
+            part = r.get("partition", {})
+            w(f"| {r['ranks']} | **{r['process_wall_seconds']:.1f}** | {r['loop_wall_seconds']:.1f} | {r['steps']} | "
+              f"{r['ppe_iterations_mean']:.2f} ({r['ppe_iterations_max']}) | {part.get('ghosts_per_step', 0):.0f} | "
+              f"{part.get('imbalance_mean', 1.0):.3f} | {r['peak_rss_bytes_largest_rank'] / 2**20:.0f} | "
+              f"{r['other_load_cores']:.2f}{mark} |")
+        w("")
+        for r in classics:
+            per = r.get("stage_seconds_per_rank", {})
+            if r["ranks"] > 1 and per:
+                w(f"Stages on each of the {r['ranks']} ranks (s): " + "; ".join(
+                    f"{s} " + " / ".join(f"{v:.1f}" for v in per[s]) for s in STAGES + ["output"] if s in per) + ".")
+                w("")
+    w("### Targets")
+    w("")
+    w("| target | measured | verdict |")
+    w("|---|---|---|")
+    if strong:
+        base = next((r for r in strong if r["ranks"] == 1), None)
+        two = next((r for r in strong if r["ranks"] == 2), None)
+        if base and two:
+            sp = base["seconds_per_step"] / two["seconds_per_step"]
+            w(f"| strong scaling 1 -> 2 ranks at {fmt_n(two['n_particles'])} particles >= {STRONG_TARGET} x | "
+              f"{base['seconds_per_step']:.3f} -> {two['seconds_per_step']:.3f} s per step: {sp:.2f} x | "
+              f"{status(sp >= STRONG_TARGET)} |")
+    two = next((r for r in classics if r["ranks"] == 2), None)
+    if two:
+        t = two["process_wall_seconds"]
+        w(f"| classic dam break on 2 ranks <= {CLASSIC_TARGET_SECONDS:.0f} s (half of DualSPHysics' "
+          f"{DUALSPHYSICS_SECONDS:.0f} s) | {t:.1f} s | {status(t <= CLASSIC_TARGET_SECONDS)} |")
+    w("")
+
+
 def _method(w, records):
     w("## Method")
     w("")
@@ -553,14 +662,15 @@ def _levers(w, work, image_dir):
 def render(work, root=ROOT):
     """Write docs/benchmarks.md under `root` and its plots from the JSON files in `work`; copy the JSON files to
     docs/images/benchmarks/."""
-    records = load(os.path.join(work, "bench.json"))
-    run = load(os.path.join(work, "bench_run.json"))
-    classic = load(os.path.join(work, "classic.json"))
     image_dir = os.path.join(root, "docs", "images", "benchmarks")
     os.makedirs(image_dir, exist_ok=True)
-    for name in ("bench.json", "bench_run.json", "classic.json"):
+    names = ("bench.json", "bench_run.json", "classic.json", "parallel.json")
+    for name in names:
         if os.path.exists(os.path.join(work, name)):
             shutil.copy2(os.path.join(work, name), os.path.join(image_dir, name))
+    # A section whose runs were not repeated in `work` keeps the copy committed with the page (e.g. after
+    # `tools/bench --parallel` alone).
+    records, run, classic, par = (load(os.path.join(image_dir, name)) for name in names)
     if records:
         plot(records, image_dir)
     L = []
@@ -575,6 +685,7 @@ def render(work, root=ROOT):
         _where_the_time_goes(w, recs, classic)
         _threads(w, run)
     _classic(w, classic)
+    _parallel(w, par)
     _method(w, records)
     _levers(w, work, image_dir)
     write_text(os.path.join(root, "docs", "benchmarks.md"), "\n".join(L))

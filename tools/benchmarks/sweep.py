@@ -7,6 +7,8 @@ Usage (from anywhere; paths are relative to the repository):
     tools/bench --quick          only the two smallest sizes and no classic run (a few minutes): tests the pipeline
     tools/bench --classic        only the classic dam break (cases/dam_break_classic.yaml, 20k fluid particles, t = 1 s)
     tools/bench --report         only re-render docs/benchmarks.md and the plots from the JSON files of the last runs
+    tools/bench --parallel       only the MPI runs (tools/benchmarks/parallel.py): strong and weak scaling 1 -> 2 ranks
+                                 at 640k particles, the classic dam break on 2 ranks
 
 Everything ends up in the work directory (default out/bench/):
     bench.json       the list of records, one per size (the format of docs/benchmarks.md, "bench.json")
@@ -37,7 +39,7 @@ import time
 
 from validation import isph_io
 
-from . import ROOT, STAGES, report
+from . import ROOT, STAGES, parallel, report
 from .dam_break import CASE, CFL, CLASSIC_CASE, FRONT_SPEED, H_OVER_DX, dam_break_counts, spacing_for
 from .machine import build_info, machine_info, meminfo, now, write_json
 from .measure import parse_log_view, parse_mat_info, run_measured
@@ -89,13 +91,20 @@ class Bench:
         e.setdefault("OMP_PROC_BIND", "false")
         # One MPI process; keep Open MPI from warning about the singleton on a machine without a network.
         e.setdefault("OMPI_MCA_btl", "self,vader")
+        # mpirun as root (CI containers, this machine) needs these.
+        e.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        e.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
         return e
 
     # -----------------------------------------------------------------------------------------------------------
-    def isph_run(self, tag, dx, dt, steps, threads, extra_petsc, with_mat_info=False):
+    def mpi_prefix(self, ranks):
+        """The launcher for `ranks` MPI processes (nothing for one: a singleton run, as everywhere else)."""
+        return [] if ranks == 1 else ["mpirun", "-np", str(ranks)]
+
+    def isph_run(self, tag, dx, dt, steps, threads, extra_petsc, with_mat_info=False, ranks=1):
         out = os.path.join(self.runs, tag)
         os.makedirs(out, exist_ok=True)
-        cmd = [self.isph, "run", CASE, "--out", out,
+        cmd = self.mpi_prefix(ranks) + [self.isph, "run", CASE, "--out", out,
                "--set", f"particle_spacing={dx!r}",
                "--set", f"time.dt_max={dt!r}",
                "--set", f"time.end={steps * dt!r}",
@@ -325,6 +334,11 @@ def parse_args():
     mode.add_argument("--quick", action="store_true", help="only the two smallest sizes, no classic run")
     mode.add_argument("--classic", action="store_true", help="only the classic dam break (time to solution)")
     mode.add_argument("--report", action="store_true", help="only regenerate docs/benchmarks.md and the plots")
+    mode.add_argument("--parallel", action="store_true",
+                      help="only the MPI runs: strong and weak scaling, the classic dam break on 2 ranks")
+    p.add_argument("--parallel-size", type=int, default=640_000, help="size of the strong-scaling runs (640000)")
+    p.add_argument("--parallel-ranks", default="1,2", help="rank counts of the parallel runs (default 1,2)")
+    p.add_argument("--no-parallel-classic", action="store_true", help="leave the classic run out of --parallel")
     p.add_argument("--sizes", help="comma-separated target particle counts (default 10000,40000,160000,640000)")
     p.add_argument("--no-big", dest="big", action="store_false", help="do not add the 1M size in a full run")
     p.add_argument("--warmup", type=int, default=5, help="warm-up steps W (default 5)")
@@ -350,6 +364,7 @@ def parse_args():
     if a.threads_size is None:
         a.threads_size = 0 if (a.quick or a.custom) else 160_000
     a.classic_threads = [int(t) for t in a.classic_threads.split(",") if t]
+    a.parallel_ranks = [int(r) for r in a.parallel_ranks.split(",") if r]
     a.petsc = a.petsc.split()
     a.custom = a.custom or bool(a.petsc)
     a.floor_options = a.floor_options.split()
@@ -366,6 +381,8 @@ def main():
         bench.prepare_binaries()
         if a.classic:
             bench.classic()
+        elif a.parallel:
+            parallel.run(bench)
         else:
             bench.sweep()
             if not (a.quick or a.custom or a.no_classic):

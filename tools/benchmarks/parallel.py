@@ -1,0 +1,145 @@
+"""tools/bench --parallel: isph on several MPI ranks (docs/benchmarks.md, "Parallel runs"; docs/parallel.md).
+
+  strong scaling  the scaled dam break at --parallel-size particles (640k) on each of --parallel-ranks (1, 2): the
+                  same warm-up subtraction as the size sweep (run A: W steps, run B: W + S steps, one MPI process
+                  per rank, one OpenMP thread each); per step: wall seconds (rank 0's log.csv step_seconds, every
+                  rank takes part in the collectives of a step), each stage's seconds on every rank
+                  (summary.json stage_seconds_per_rank, B - A), ghosts received from other ranks (halo volume),
+                  the load imbalance at the migrations
+  weak scaling    half the size on 1 rank against the full size on 2 (the same particles per rank)
+  classic         cases/dam_break_classic.yaml to t = 1 s, the whole `mpirun -np R isph run` process, for every R
+
+Writes WORK/parallel.json; docs/benchmarks.md renders it (report.py).
+"""
+import datetime
+import math
+import os
+import sys
+
+from validation import isph_io
+
+from . import ROOT, STAGES
+from .dam_break import CFL, CLASSIC_CASE, FRONT_SPEED, H_OVER_DX, spacing_for
+from .machine import build_info, machine_info, now, write_json
+from .measure import run_measured
+
+
+def log(msg):
+    print(f"[bench {datetime.datetime.now():%H:%M:%S}] {msg}", flush=True)
+
+
+def per_rank_stage_seconds(run_a, run_b, steps):
+    """{stage: [seconds per step on each rank]} of the measured steps (B - A)."""
+    a = run_a["summary"]["stage_seconds_per_rank"]
+    b = run_b["summary"]["stage_seconds_per_rank"]
+    return {s: [(tb - ta) / steps for ta, tb in zip(a.get(s, []), b.get(s, []))] for s in STAGES if s in b}
+
+
+def measure(bench, target, ranks):
+    a = bench.args
+    dx = spacing_for(target)
+    h = H_OVER_DX * dx
+    dt = math.floor(CFL * h / FRONT_SPEED * 2**24) / 2**24  # as the size sweep: k dt exact in floating point
+    tag = f"mpi_n{target}_r{ranks}"
+    log(f"~{target} particles on {ranks} rank(s): dx = {dx:.6g} m, dt = {dt:.4g} s: warm-up run ({a.warmup} steps)")
+    run_a = bench.isph_run(tag + "_warm", dx, dt, a.warmup, 1, list(a.petsc), ranks=ranks)
+    log(f"  measured run ({a.warmup} + {a.steps} steps)")
+    run_b = bench.isph_run(tag + "_meas", dx, dt, a.warmup + a.steps, 1, list(a.petsc), ranks=ranks)
+    sb = run_b["summary"]
+    n = sb["n_particles"]["fluid"] + sb["n_particles"]["wall"]
+    measured = run_b["log"][a.warmup:]
+    seconds = sum(r["step_seconds"] for r in measured) / a.steps
+    stages = per_rank_stage_seconds(run_a, run_b, a.steps)
+    part = sb["partition"]
+    rec = {
+        "target": target,
+        "ranks": ranks,
+        "n_particles": n,
+        "n_fluid": sb["n_particles"]["fluid"],
+        "particle_spacing": dx,
+        "dt": dt,
+        "warmup_steps": a.warmup,
+        "steps": a.steps,
+        "seconds_per_step": seconds,
+        "seconds_per_particle_step": seconds / n,
+        "stage_seconds_per_step_per_rank": stages,
+        "ppe_iterations_mean": sum(r["ksp_iterations"] for r in measured) / len(measured),
+        "ghosts_per_step": part["ghosts_per_step"],
+        "ghosts_per_step_per_rank": part["ghosts_per_step_per_rank"],
+        "imbalance_mean": part["imbalance_mean"],
+        "imbalance_max": part["imbalance_max"],
+        "rebalances": part["rebalances"],
+        "owned_at_end": part["owned_at_end"],
+        "peak_rss_bytes_largest_rank": run_b["peak_rss_bytes"],
+        "other_load_cores": run_b["other_load_cores"],
+        "loadavg": os.getloadavg(),
+        "run_dirs": [os.path.relpath(run_a["dir"], ROOT), os.path.relpath(run_b["dir"], ROOT)],
+    }
+    log(f"  {seconds:.3f} s/step, {rec['seconds_per_particle_step'] * 1e6:.2f} us/particle-step, "
+        f"{rec['ghosts_per_step']:.0f} ghosts/step, imbalance {rec['imbalance_mean']:.3f}, "
+        f"other load {rec['other_load_cores']:.2f} cores")
+    return rec
+
+
+def classic(bench, ranks):
+    out = os.path.join(bench.runs, f"classic_r{ranks}")
+    os.makedirs(out, exist_ok=True)
+    cmd = bench.mpi_prefix(ranks) + [bench.isph, "run", CLASSIC_CASE, "--out", out] + bench.args.petsc
+    log(f"classic dam break (0.01 m, t = 1 s) on {ranks} rank(s)")
+    m = run_measured(cmd, bench.env(1), os.path.join(out, "stdout.txt"), os.path.join(out, "stderr.txt"))
+    if m["returncode"] != 0:
+        sys.exit(f"tools/bench: the classic dam break on {ranks} ranks failed (status {m['returncode']}) in {out}")
+    s = isph_io.summary(out)
+    steps = isph_io.log_rows(out)
+    r = {
+        "ranks": ranks,
+        "omp_threads": 1,
+        "process_wall_seconds": m["wall_seconds"],
+        "loop_wall_seconds": s["wall_seconds"],
+        "steps": s["steps"],
+        "n_fluid": s["n_particles"]["fluid"],
+        "n_wall": s["n_particles"]["wall"],
+        "ppe_iterations_mean": s["ksp_iterations"]["mean"],
+        "ppe_iterations_max": s["ksp_iterations"]["max"],
+        "stage_seconds": s["stage_seconds"],
+        "stage_seconds_per_rank": s.get("stage_seconds_per_rank", {}),
+        "partition": s.get("partition", {}),
+        "dt_min": min(x["dt"] for x in steps),
+        "dt_max": max(x["dt"] for x in steps),
+        "peak_rss_bytes_largest_rank": m["peak_rss_bytes"],
+        "other_load_cores": m["other_load_cores"],
+        "loadavg": os.getloadavg(),
+        "command": (f"mpirun -np {ranks} " if ranks > 1 else "") + "build/isph run cases/dam_break_classic.yaml",
+        "run_dir": os.path.relpath(out, ROOT),
+    }
+    log(f"  {r['process_wall_seconds']:.1f} s wall ({r['loop_wall_seconds']:.1f} s in the time loop), "
+        f"{r['steps']} steps, other load {r['other_load_cores']:.2f} cores")
+    return r
+
+
+def run(bench):
+    a = bench.args
+    started = now()
+    load_before = os.getloadavg()
+    strong = [measure(bench, a.parallel_size, r) for r in a.parallel_ranks]
+    # Weak scaling: the same number of particles per rank; 1 rank at size / R_max.
+    r_max = max(a.parallel_ranks)
+    weak = []
+    if r_max > 1:
+        weak = [measure(bench, a.parallel_size // r_max, 1), next(s for s in strong if s["ranks"] == r_max)]
+    classics = [] if a.no_parallel_classic else [classic(bench, r) for r in a.parallel_ranks]
+    result = {
+        "started": started,
+        "finished": now(),
+        "command": " ".join(["tools/bench"] + sys.argv[1:]),
+        "loadavg_before": load_before,
+        "loadavg_after": os.getloadavg(),
+        "machine": machine_info(),
+        "build": build_info(bench.isph),
+        "petsc_options": a.petsc,
+        "strong": strong,
+        "weak": weak,
+        "classic": classics,
+    }
+    write_json(os.path.join(bench.work, "parallel.json"), result)
+    log(f"wrote {os.path.join(bench.work, 'parallel.json')}")
