@@ -53,6 +53,14 @@ isph_parallel_case(dam_break_wcsph perturbed "--set neighbours.reorder_interval=
                    cases/dam_break.yaml --set scheme=wcsph --set particle_spacing=0.02 --set time.end=0.3
                    --set time.output_interval=0.05)
 
+# Moving walls across rank boundaries: the sloshing tank (the whole tank sways, cases/sloshing.yaml at dx = 20 mm)
+# for 0.6 s and the piston wavemaker (a paddle, cases/wavemaker.yaml at dx = 50 mm) for 1 s.
+isph_parallel_case(sloshing solver "${isph_rtol_100}" "position velocity pressure" cases/sloshing.yaml
+                   --set particle_spacing=0.02 --set time.end=0.6 --set time.output_interval=0.1)
+isph_parallel_case(piston solver "${isph_rtol_100}" "position velocity pressure" cases/wavemaker.yaml
+                   --set particle_spacing=0.05 "--set" "geometry.0.min=[-0.15, 0.0]" --set time.end=1.0
+                   --set time.output_interval=0.1)
+
 # Restarts on another number of ranks: the ISPH dam break on 2 ranks to t = 0.15 s, continued on 1 and on 4 ranks to
 # 0.3 s, against the serial run as above; and the serial run's frames continued on 2 ranks.
 foreach(pair "2;1" "2;4" "1;2")
