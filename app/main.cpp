@@ -2,9 +2,15 @@
 // runs it. Every failure ends here as one line on stderr and the exit status of core/error.hpp.
 #include <petscsys.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "app/command_line.hpp"
 #include "app/compare_command.hpp"
@@ -23,6 +29,21 @@ const char help[] =
 int report(int rank, const char* kind, const std::exception& e, int status) {
   if (rank == 0) std::cerr << "isph: " << kind << ": " << e.what() << std::endl;
   return status;
+}
+
+/// Several ranks on one node, and OMP_NUM_THREADS not set: share the node's cores among them instead of letting
+/// every rank start one OpenMP thread per core (2 ranks x 2 threads on 2 cores would compete for them). Bound to a
+/// core, as Open MPI binds up to two ranks by default, a rank sees one processor and runs one thread.
+void share_cores_among_ranks() {
+#ifdef _OPENMP
+  if (std::getenv("OMP_NUM_THREADS")) return;
+  MPI_Comm node;
+  MPI_Comm_split_type(PETSC_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  int local = 1;
+  MPI_Comm_size(node, &local);
+  MPI_Comm_free(&node);
+  if (local > 1) omp_set_num_threads(std::max(1, omp_get_num_procs() / local));
+#endif
 }
 
 /// Warn about -ppe_ options nobody read: most likely a typo the user would want to know about.
@@ -68,6 +89,7 @@ int main(int argc, char** argv) {
   }
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  share_cores_among_ranks();
   // Our handlers instead of PETSc's: SIGINT/SIGTERM end the run cleanly with a checkpoint.
   PetscPopSignalHandler();
   isph::install_interrupt_handlers();

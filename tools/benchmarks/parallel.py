@@ -7,6 +7,8 @@
                   (summary.json stage_seconds_per_rank, B - A), ghosts received from other ranks (halo volume),
                   the load imbalance at the migrations
   weak scaling    half the size on 1 rank against the full size on 2 (the same particles per rank)
+  3D              cases/dam_break_3d.yaml at dx = 20 mm (about 200k particles), the same way, on every R: the
+                  per-particle cost and halo volume in 3D that docs/parallel.md projects to 1e8 particles
   classic         cases/dam_break_classic.yaml to t = 1 s, the whole `mpirun -np R isph run` process, for every R
 
 Writes WORK/parallel.json; docs/benchmarks.md renders it (report.py).
@@ -20,6 +22,8 @@ from validation import isph_io
 
 from . import ROOT, STAGES
 from .dam_break import CFL, CLASSIC_CASE, FRONT_SPEED, H_OVER_DX, spacing_for
+
+CASE_3D = os.path.join(ROOT, "cases", "dam_break_3d.yaml")
 from .machine import build_info, machine_info, now, write_json
 from .measure import run_measured
 
@@ -35,16 +39,23 @@ def per_rank_stage_seconds(run_a, run_b, steps):
     return {s: [(tb - ta) / steps for ta, tb in zip(a.get(s, []), b.get(s, []))] for s in STAGES if s in b}
 
 
-def measure(bench, target, ranks):
+def fixed_dt(dx, speed):
+    """dt = cfl h / U rounded down to a multiple of 2^-24 s, so that k dt is exact (as the size sweep)."""
+    return math.floor(CFL * H_OVER_DX * dx / speed * 2**24) / 2**24
+
+
+def measure(bench, target, ranks, case=None, dx=None, dt=None, tag=None):
+    """One configuration: the scaled 2D dam break at ~target particles, or `case` at spacing dx and step dt."""
     a = bench.args
-    dx = spacing_for(target)
-    h = H_OVER_DX * dx
-    dt = math.floor(CFL * h / FRONT_SPEED * 2**24) / 2**24  # as the size sweep: k dt exact in floating point
-    tag = f"mpi_n{target}_r{ranks}"
-    log(f"~{target} particles on {ranks} rank(s): dx = {dx:.6g} m, dt = {dt:.4g} s: warm-up run ({a.warmup} steps)")
-    run_a = bench.isph_run(tag + "_warm", dx, dt, a.warmup, 1, list(a.petsc), ranks=ranks)
+    if case is None:
+        dx = spacing_for(target)
+        dt = fixed_dt(dx, FRONT_SPEED)
+        tag = f"mpi_n{target}_r{ranks}"
+    log(f"{tag}: {ranks} rank(s), dx = {dx:.6g} m, dt = {dt:.4g} s: warm-up run ({a.warmup} steps)")
+    extra = {} if case is None else {"case": case}
+    run_a = bench.isph_run(tag + "_warm", dx, dt, a.warmup, 1, list(a.petsc), ranks=ranks, **extra)
     log(f"  measured run ({a.warmup} + {a.steps} steps)")
-    run_b = bench.isph_run(tag + "_meas", dx, dt, a.warmup + a.steps, 1, list(a.petsc), ranks=ranks)
+    run_b = bench.isph_run(tag + "_meas", dx, dt, a.warmup + a.steps, 1, list(a.petsc), ranks=ranks, **extra)
     sb = run_b["summary"]
     n = sb["n_particles"]["fluid"] + sb["n_particles"]["wall"]
     measured = run_b["log"][a.warmup:]
@@ -52,6 +63,7 @@ def measure(bench, target, ranks):
     stages = per_rank_stage_seconds(run_a, run_b, a.steps)
     part = sb["partition"]
     rec = {
+        "case": os.path.relpath(case, ROOT) if case else "cases/dam_break.yaml",
         "target": target,
         "ranks": ranks,
         "n_particles": n,
@@ -127,6 +139,13 @@ def run(bench):
     weak = []
     if r_max > 1:
         weak = [measure(bench, a.parallel_size // r_max, 1), next(s for s in strong if s["ranks"] == r_max)]
+    # 3D, for the projection to 1e8 particles (docs/parallel.md): the 3D dam break at dx = 20 mm (~200k particles),
+    # dt from the same front-speed rule with the column's height 0.55 m.
+    three_d = []
+    if not a.no_parallel_3d:
+        dx3 = 0.02
+        dt3 = fixed_dt(dx3, 2.0 * math.sqrt(9.81 * 0.55))
+        three_d = [measure(bench, None, r, case=CASE_3D, dx=dx3, dt=dt3, tag=f"mpi_3d_r{r}") for r in a.parallel_ranks]
     classics = [] if a.no_parallel_classic else [classic(bench, r) for r in a.parallel_ranks]
     result = {
         "started": started,
@@ -139,6 +158,7 @@ def run(bench):
         "petsc_options": a.petsc,
         "strong": strong,
         "weak": weak,
+        "three_d": three_d,
         "classic": classics,
     }
     write_json(os.path.join(bench.work, "parallel.json"), result)

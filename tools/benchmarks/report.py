@@ -484,6 +484,34 @@ def _classic(w, classic):
         w("")
 
 
+def _scaling_tables(w, runs):
+    """The step cost of the same case on 1, 2, ... ranks, and every stage on every rank."""
+    base = next((r for r in runs if r["ranks"] == 1), None)
+    w("| ranks | s per step | speed-up | efficiency | us per particle-step | PPE iterations | ghosts per step | "
+      "imbalance mean (max) | rebalances | peak RSS, largest rank (MiB) | other load |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in runs:
+        sp = base["seconds_per_step"] / r["seconds_per_step"] if base else None
+        speedup = "" if sp is None else f"{sp:.2f} x"
+        efficiency = "" if sp is None else f"{100 * sp / r['ranks']:.0f} %"
+        mark = " †" if r.get("other_load_cores", 0) > LOAD_LIMIT else ""
+        w(f"| {r['ranks']} | {r['seconds_per_step']:.3f} | {speedup} | {efficiency} | "
+          f"{us(r['seconds_per_particle_step'])} | {r['ppe_iterations_mean']:.2f} | {r['ghosts_per_step']:.0f} | "
+          f"{r['imbalance_mean']:.3f} ({r['imbalance_max']:.3f}) | {r['rebalances']} | "
+          f"{r['peak_rss_bytes_largest_rank'] / 2**20:.0f} | {r['other_load_cores']:.2f}{mark} |")
+    w("")
+    w("Stage seconds per step on each rank (the spread between ranks is the imbalance of that stage):")
+    w("")
+    stages = [s for s in STAGES if any(s in r["stage_seconds_per_step_per_rank"] for r in runs)]
+    w("| ranks | rank | " + " | ".join(stages) + " |")
+    w("|---|---|" + "---|" * len(stages))
+    for r in runs:
+        per = r["stage_seconds_per_step_per_rank"]
+        for k in range(r["ranks"]):
+            w(f"| {r['ranks']} | {k} | " + " | ".join(f"{per[s][k]:.3f}" if s in per else "" for s in stages) + " |")
+    w("")
+
+
 def _parallel(w, par):
     w("## Parallel runs (MPI)")
     w("")
@@ -507,33 +535,9 @@ def _parallel(w, par):
     w("")
     strong = par.get("strong", [])
     if strong:
-        base = next((r for r in strong if r["ranks"] == 1), None)
         w(f"### Strong scaling, {fmt_n(strong[0]['n_particles'])} particles")
         w("")
-        w("| ranks | s per step | speed-up | efficiency | us per particle-step | PPE iterations | ghosts per step | "
-          "imbalance mean (max) | rebalances | peak RSS, largest rank (MiB) | other load |")
-        w("|---|---|---|---|---|---|---|---|---|---|---|")
-        for r in strong:
-            sp = base["seconds_per_step"] / r["seconds_per_step"] if base else None
-            speedup = "" if sp is None else f"{sp:.2f} x"
-            efficiency = "" if sp is None else f"{100 * sp / r['ranks']:.0f} %"
-            mark = " †" if r.get("other_load_cores", 0) > LOAD_LIMIT else ""
-            w(f"| {r['ranks']} | {r['seconds_per_step']:.3f} | {speedup} | "
-              f"{efficiency} | {us(r['seconds_per_particle_step'])} | "
-              f"{r['ppe_iterations_mean']:.2f} | {r['ghosts_per_step']:.0f} | {r['imbalance_mean']:.3f} "
-              f"({r['imbalance_max']:.3f}) | {r['rebalances']} | {r['peak_rss_bytes_largest_rank'] / 2**20:.0f} | "
-              f"{r['other_load_cores']:.2f}{mark} |")
-        w("")
-        w("Stage seconds per step on each rank (the spread between ranks is the imbalance of that stage):")
-        w("")
-        stages = [s for s in STAGES if any(s in r["stage_seconds_per_step_per_rank"] for r in strong)]
-        w("| ranks | rank | " + " | ".join(stages) + " |")
-        w("|---|---|" + "---|" * len(stages))
-        for r in strong:
-            per = r["stage_seconds_per_step_per_rank"]
-            for k in range(r["ranks"]):
-                w(f"| {r['ranks']} | {k} | " + " | ".join(f"{per[s][k]:.3f}" if s in per else "" for s in stages) + " |")
-        w("")
+        _scaling_tables(w, strong)
     weak = par.get("weak", [])
     if len(weak) == 2:
         one, many = weak
@@ -546,6 +550,12 @@ def _parallel(w, par):
             w(f"| {r['ranks']} | {fmt_n(r['n_particles'])} | {r['seconds_per_step']:.3f} | {100 * e:.0f} % | "
               f"{r['ghosts_per_step']:.0f} | {r['other_load_cores']:.2f} |")
         w("")
+    three_d = par.get("three_d", [])
+    if three_d:
+        w(f"### 3D: {three_d[0]['case']}, {fmt_n(three_d[0]['n_particles'])} particles "
+          f"(dx = {three_d[0]['particle_spacing'] * 1e3:.0f} mm)")
+        w("")
+        _scaling_tables(w, three_d)
     classics = par.get("classic", [])
     if classics:
         w("### Time to solution on several ranks: the classic dam break")

@@ -101,10 +101,10 @@ class Bench:
         """The launcher for `ranks` MPI processes (nothing for one: a singleton run, as everywhere else)."""
         return [] if ranks == 1 else ["mpirun", "-np", str(ranks)]
 
-    def isph_run(self, tag, dx, dt, steps, threads, extra_petsc, with_mat_info=False, ranks=1):
+    def isph_run(self, tag, dx, dt, steps, threads, extra_petsc, with_mat_info=False, ranks=1, case=CASE):
         out = os.path.join(self.runs, tag)
         os.makedirs(out, exist_ok=True)
-        cmd = self.mpi_prefix(ranks) + [self.isph, "run", CASE, "--out", out,
+        cmd = self.mpi_prefix(ranks) + [self.isph, "run", case, "--out", out,
                "--set", f"particle_spacing={dx!r}",
                "--set", f"time.dt_max={dt!r}",
                "--set", f"time.end={steps * dt!r}",
@@ -339,6 +339,7 @@ def parse_args():
     p.add_argument("--parallel-size", type=int, default=640_000, help="size of the strong-scaling runs (640000)")
     p.add_argument("--parallel-ranks", default="1,2", help="rank counts of the parallel runs (default 1,2)")
     p.add_argument("--no-parallel-classic", action="store_true", help="leave the classic run out of --parallel")
+    p.add_argument("--no-parallel-3d", action="store_true", help="leave the 3D dam break out of --parallel")
     p.add_argument("--sizes", help="comma-separated target particle counts (default 10000,40000,160000,640000)")
     p.add_argument("--no-big", dest="big", action="store_false", help="do not add the 1M size in a full run")
     p.add_argument("--warmup", type=int, default=5, help="warm-up steps W (default 5)")
