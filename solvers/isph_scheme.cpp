@@ -4,8 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "boundary/wall_contact.hpp"
 #include "collision/particle_collision.hpp"
 #include "core/error.hpp"
+#include "operators/lattice_sums.hpp"
 #include "operators/sph_operators.hpp"
 #include "operators/viscous_term.hpp"
 #include "shifting/particle_shifting.hpp"
@@ -25,7 +27,8 @@ IsphScheme<Dim>::IsphScheme(const Case& c, ParticleSystem<Dim>& system, StageLog
               log.add("correct", "isphCorrect"),
               log.add("advance", "isphAdvance"),
               log.add("shift", "isphShift")},
-      solver_(system.comm.comm(), c.pressure_solver) {}
+      solver_(system.comm.comm(), c.pressure_solver),
+      lattice_kernel_sum_(lattice_kernel_sum(system.kernel, system.dx)) {}
 
 template <int Dim>
 double IsphScheme<Dim>::time_step() const {
@@ -40,8 +43,9 @@ StepReport IsphScheme<Dim>::step(double t, double dt, std::int64_t step_index) {
   log_.time(stages_.assemble, [&] { assemble_ppe(dt); });
   const PpeSolveResult solved = log_.time(stages_.solve, [&] { return solve_ppe(step_index); });
   log_.time(stages_.correct, [&] { correct(dt); });
-  log_.time(stages_.advance, [&] { advance(t, dt); });
+  report.n_collisions = log_.time(stages_.advance, [&] { return advance(t, dt); });
   if (case_.shifting.enabled) log_.time(stages_.shift, [&] { shift(dt); });
+  report.n_wall_contacts = n_wall_contacts_;
   report.ksp_iterations = solved.iterations;
   report.ksp_residual = solved.residual;
   return report;
@@ -58,7 +62,8 @@ void IsphScheme<Dim>::predict(double t, double dt) {
   const auto n = static_cast<std::int64_t>(s_.n_owned());
   wall_motion(s_, t, motion_);
   extrapolate_wall_velocity(s_, motion_, u_visc_);
-  u_star_.resize(p.size());
+  auto& u_star = ppe_input_.u_star;
+  u_star.resize(p.size());
   const double eta2 = laplacian_eta2(s_.kernel.h());
   const Vec<Dim> force = s_.gravity + s_.body_force;
 
@@ -68,7 +73,7 @@ void IsphScheme<Dim>::predict(double t, double dt) {
       // The wall's "intermediate velocity": what a fluid particle moving with the wall would have after the
       // predictor. With it, fluid resting on a wall has div(u*) = 0 and the projection leaves it at rest, while
       // fluid moving into the wall sees compression.
-      u_star_[i] = motion_.velocity[i] + dt * s_.gravity;
+      u_star[i] = motion_.velocity[i] + dt * s_.gravity;
       continue;
     }
     Vec<Dim> viscous = Vec<Dim>::Zero();
@@ -79,37 +84,46 @@ void IsphScheme<Dim>::predict(double t, double dt) {
         viscous += viscous_term_pair(pair, s_.nu, s_.volume(j), eta2, u_visc_[i], u_visc_[j]);
       }
     }
-    u_star_[i] = p.velocity[i] + dt * (viscous + force);
+    u_star[i] = p.velocity[i] + dt * (viscous + force);
   }
-  s_.halo().update(u_star_, s_.n_owned());
-  compute_wall_gradient();
+  s_.halo().update(u_star, s_.n_owned());
+  compute_ppe_sources(dt);
 }
 
 template <int Dim>
-void IsphScheme<Dim>::compute_wall_gradient() {
+void IsphScheme<Dim>::compute_ppe_sources(double dt) {
   const auto& p = s_.particles;
   const auto n = static_cast<std::int64_t>(s_.n_owned());
-  wall_gradient_.assign(n, s_.rho0 * s_.gravity);
+  ppe_input_.wall_acceleration = motion_.acceleration;
+  ppe_input_.wall_normal = motion_.normal;
+  ppe_input_.dirichlet.assign(n, 0.0);
+  ppe_input_.source.assign(n, 0.0);
+  const double depth = case_.free_surface.surface_offset * s_.dx;
+  const double alpha = case_.pressure_solver.density_relaxation;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!is_fluid(p.kind[i])) continue;
-    double weight = 0.0;
-    Vec<Dim> acceleration = Vec<Dim>::Zero();
-    for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
-      const std::int32_t j = s_.neighbours().index[k];
-      if (!is_wall(p.kind[j])) continue;
-      const double w = s_.kernel.value((p.position[i] - p.position[j]).norm());
-      weight += w;
-      acceleration += w * motion_.acceleration[j];
+    if (p.free_surface[i]) {
+      // p = 0 holds on the free surface, `depth` above the particle's centre along its outward normal n, so the
+      // particle carries the pressure continued from there with its own pressure gradient of the last step:
+      // p = depth grad p . (-n). In still water that is rho0 g depth, which removes the first-order offset of
+      // p = 0 on the centres; in free fall it is 0. Tension is not held.
+      const Vec<Dim>& normal = surface_.normal[i];
+      ppe_input_.dirichlet[i] = depth * std::max(0.0, -p.pressure_gradient[i].dot(normal));
+    } else if (alpha > 0.0 && !surface_.near_surface[i]) {
+      // Density invariance (Asai et al. 2012): a particle whose full support holds more (less) volume than the
+      // lattice is compressed (expanded); the source pushes a fraction alpha of that error out per step.
+      ppe_input_.source[i] = alpha * s_.rho0 * (surface_.kernel_sum[i] / lattice_kernel_sum_ - 1.0) / (dt * dt);
     }
-    if (weight > 0.0) wall_gradient_[i] = s_.rho0 * (s_.gravity - acceleration / weight);
   }
+  // A neighbour's Dirichlet value is read through its ghost copy too.
+  s_.halo().update(ppe_input_.dirichlet, s_.n_owned());
 }
 
 template <int Dim>
 void IsphScheme<Dim>::assemble_ppe(double dt) {
   number_ppe_rows(s_, ppe_);
-  isph::assemble_ppe(s_, u_star_, wall_gradient_, dt, ppe_);
+  isph::assemble_ppe(s_, ppe_input_, dt, ppe_);
 }
 
 template <int Dim>
@@ -138,25 +152,25 @@ void IsphScheme<Dim>::correct(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (is_wall(p.kind[i])) continue;
-    // grad p, difference form with the kernel-gradient correction; a wall neighbour carries the Neumann ghost
-    // pressure p_i + Gw_i . (r_j - r_i), the same the PPE used.
+    // grad p, difference form with the kernel-gradient correction, over fluid and wall neighbours alike (the
+    // walls' pressures were solved with the fluid's).
     Vec<Dim> sum = Vec<Dim>::Zero();
     const Vec<Dim> xi = p.position[i];
     for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
       const std::int32_t j = s_.neighbours().index[k];
       const PairGeometry<Dim> pair(s_.kernel, xi, p.position[j]);
-      const double dp = is_wall(p.kind[j]) ? wall_gradient_[i].dot(p.position[j] - xi) : p.pressure[j] - p.pressure[i];
-      sum += s_.volume(j) * dp * pair.grad;
+      sum += s_.volume(j) * (p.pressure[j] - p.pressure[i]) * pair.grad;
     }
-    p.velocity[i] = u_star_[i] - (dt / s_.rho0) * (surface_.correction[i] * sum);
+    p.pressure_gradient[i] = surface_.correction[i] * sum;
+    p.velocity[i] = ppe_input_.u_star[i] - (dt / s_.rho0) * p.pressure_gradient[i];
   }
 }
 
 template <int Dim>
-void IsphScheme<Dim>::advance(double t, double dt) {
+std::int64_t IsphScheme<Dim>::advance(double t, double dt) {
   auto& p = s_.particles;
   const auto n = static_cast<std::int64_t>(s_.n_owned());
-  if (case_.collision.enabled) resolve_collisions(s_, motion_, case_.collision);
+  const std::int64_t n_collisions = case_.collision.enabled ? resolve_collisions(s_, motion_, case_.collision) : 0;
   // Walls go exactly where their prescribed motion puts them at t + dt.
   WallMotion<Dim> next;
   wall_motion(s_, t + dt, next, /*move=*/true);
@@ -168,6 +182,8 @@ void IsphScheme<Dim>::advance(double t, double dt) {
     // 1 + (omega dt)^2 / 4 per step (docs/theory.md).
     p.position[i] += dt * p.velocity[i];
   }
+  n_wall_contacts_ = enforce_wall_contact(s_, next);
+  return n_collisions;
 }
 
 template <int Dim>

@@ -44,16 +44,17 @@ class IsphScheme : public Scheme<Dim> {
   /// Solve the PPE into the particles' pressure; throws RunError (naming the step) when it does not converge.
   PpeSolveResult solve_ppe(std::int64_t step_index);
   void correct(double dt);
-  void advance(double t, double dt);
+  /// Collisions, then the position update; returns the number of colliding pairs.
+  std::int64_t advance(double t, double dt);
   void shift(double dt);
 
   const PpeSystem& ppe() const { return ppe_; }
-  const std::vector<Vec<Dim>>& u_star() const { return u_star_; }
+  const std::vector<Vec<Dim>>& u_star() const { return ppe_input_.u_star; }
   const FreeSurfaceFields<Dim>& surface_fields() const { return surface_; }
 
  private:
-  /// Gw_i = rho0 (g - a_w) for every fluid particle, a_w the kernel-weighted acceleration of its wall neighbours.
-  void compute_wall_gradient();
+  /// The Dirichlet pressure of every surface particle and the density-invariance source of every interior one.
+  void compute_ppe_sources(double dt);
 
   struct Stages {
     StageLog::Stage free_surface, predict, assemble, solve, correct, advance, shift;
@@ -67,11 +68,12 @@ class IsphScheme : public Scheme<Dim> {
 
   FreeSurfaceFields<Dim> surface_;
   WallMotion<Dim> motion_;
-  std::vector<Vec<Dim>> u_visc_;         ///< velocities seen by the viscous term (no-slip walls)
-  std::vector<Vec<Dim>> u_star_;         ///< intermediate velocity, all particles (walls: virtual u*)
-  std::vector<Vec<Dim>> wall_gradient_;  ///< pressure gradient the walls impose on each fluid particle
+  std::vector<Vec<Dim>> u_visc_;  ///< velocities seen by the viscous term (no-slip walls)
+  PpeInput<Dim> ppe_input_;       ///< u* (walls: virtual u*), wall accelerations, surface pressures, sources
+  double lattice_kernel_sum_;     ///< C0, the kernel sum of the undisturbed lattice
   std::vector<PetscScalar> p_rows_;
   PpeSystem ppe_;
+  std::int64_t n_wall_contacts_ = 0;  ///< particles the last advance() moved back onto a wall face
 };
 
 }  // namespace isph

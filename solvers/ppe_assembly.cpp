@@ -1,8 +1,49 @@
 #include "solvers/ppe_assembly.hpp"
 
+#include <numeric>
+
+#include "boundary/wall_boundary.hpp"
+#include "operators/lattice_sums.hpp"
 #include "operators/sph_operators.hpp"
 
 namespace isph {
+
+namespace {
+
+/// Whether owned or ghost particle j has a fluid neighbour (j's rows only exist for owned particles; a ghost
+/// takes its source's row through the halo).
+template <int Dim>
+bool has_fluid_neighbour(const ParticleSystem<Dim>& s, std::size_t w) {
+  const auto& p = s.particles;
+  for (auto k = s.neighbours().begin(w); k < s.neighbours().end(w); ++k)
+    if (is_fluid(p.kind[s.neighbours().index[k]])) return true;
+  return false;
+}
+
+/// Union-find over local rows, to find the connected sets of rows that hold no Dirichlet row.
+class RowSets {
+ public:
+  explicit RowSets(PetscInt n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  PetscInt find(PetscInt r) {
+    while (parent_[r] != r) r = parent_[r] = parent_[parent_[r]];
+    return r;
+  }
+  void join(PetscInt a, PetscInt b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);  // the smallest row represents its set
+  }
+
+ private:
+  std::vector<PetscInt> parent_;
+};
+
+}  // namespace
+
+template <int Dim>
+double lattice_row_scale(const Kernel<Dim>& kernel, double dx) {
+  return lattice_laplacian_diagonal(kernel, dx);
+}
 
 template <int Dim>
 void number_ppe_rows(const ParticleSystem<Dim>& s, PpeSystem& sys) {
@@ -11,6 +52,8 @@ void number_ppe_rows(const ParticleSystem<Dim>& s, PpeSystem& sys) {
   sys.particle.clear();
   for (std::size_t i = 0; i < n; ++i)
     if (is_fluid(p.kind[i])) sys.particle.push_back(static_cast<std::int32_t>(i));
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_wall(p.kind[i]) && has_fluid_neighbour(s, i)) sys.particle.push_back(static_cast<std::int32_t>(i));
   sys.n_local = static_cast<PetscInt>(sys.particle.size());
   sys.row_start = static_cast<PetscInt>(s.comm.exclusive_scan(sys.n_local));
   sys.n_global = static_cast<PetscInt>(s.comm.sum(static_cast<std::int64_t>(sys.n_local)));
@@ -22,17 +65,19 @@ void number_ppe_rows(const ParticleSystem<Dim>& s, PpeSystem& sys) {
 }
 
 template <int Dim>
-void assemble_ppe(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_star,
-                  const std::vector<Vec<Dim>>& wall_gradient, double dt, PpeSystem& sys) {
+void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double dt, PpeSystem& sys) {
   const auto& p = s.particles;
   const auto& nb = s.neighbours();
   const PetscInt n_rows = sys.n_local;
   const double eta2 = laplacian_eta2(s.kernel.h());
   const double rho0 = s.rho0;
+  const double wall_scale = lattice_row_scale(s.kernel, s.dx);
   const Vec<Dim> hydrostatic = rho0 * s.gravity;
-  auto is_surface = [&](std::int32_t j) { return is_fluid(p.kind[j]) && p.free_surface[j]; };
+  // A row's unknown is a Dirichlet value when the particle is a fluid particle on the free surface.
+  const auto is_surface = [&](std::int32_t j) { return is_fluid(p.kind[j]) && p.free_surface[j]; };
+  const auto is_unknown = [&](std::int32_t j) { return !is_surface(j) && sys.row_of[j] >= 0; };
 
-  // Pass 1: row lengths (the diagonal plus one entry per interior fluid neighbour).
+  // Pass 1: row lengths (the diagonal plus one entry per unknown neighbour; fluid neighbours only for walls).
   sys.row_ptr.assign(n_rows + 1, 0);
 #pragma omp parallel for schedule(static)
   for (PetscInt r = 0; r < n_rows; ++r) {
@@ -41,61 +86,108 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_s
     if (!is_surface(i))
       for (auto k = nb.begin(i); k < nb.end(i); ++k) {
         const std::int32_t j = nb.index[k];
-        count += is_fluid(p.kind[j]) && !is_surface(j);
+        count += is_unknown(j) && (is_fluid(p.kind[i]) || is_fluid(p.kind[j]));
       }
     sys.row_ptr[r + 1] = count;
   }
   for (PetscInt r = 0; r < n_rows; ++r) sys.row_ptr[r + 1] += sys.row_ptr[r];
-  std::int64_t n_surface_rows = 0;
-  for (PetscInt r = 0; r < n_rows; ++r) n_surface_rows += is_surface(sys.particle[r]);
-  sys.has_dirichlet = s.comm.sum(n_surface_rows) > 0;
   sys.col.resize(sys.row_ptr[n_rows]);
   sys.val.resize(sys.row_ptr[n_rows]);
   sys.rhs.resize(n_rows);
+  // Rows that are Dirichlet rows or hold a Dirichlet neighbour: they fix the pressure level of their set.
+  std::vector<char> anchored(n_rows, 0);
 
   // Pass 2: values.
 #pragma omp parallel for schedule(static)
   for (PetscInt r = 0; r < n_rows; ++r) {
     const std::int32_t i = sys.particle[r];
     const Vec<Dim> xi = p.position[i];
-    const bool surface = is_surface(i);
-    PetscInt w_at = sys.row_ptr[r];
-    const PetscInt diag_at = w_at++;
-    double diag = 0.0, div_u = 0.0, b = 0.0;
-    Vec<Dim> first_moment = Vec<Dim>::Zero();
-    for (auto k = nb.begin(i); k < nb.end(i); ++k) {
-      const std::int32_t j = nb.index[k];
-      const PairGeometry<Dim> pair(s.kernel, xi, p.position[j]);
-      const double vj = s.volume(j);
-      const double w = -2.0 * vj * pair.laplacian_factor(eta2);
-      if (is_fluid(p.kind[j])) diag += w;
-      if (surface) continue;
-      div_u += vj * (u_star[j] - u_star[i]).dot(pair.grad);
-      first_moment += w * pair.r_ij;
-      if (is_wall(p.kind[j])) {
-        // Neumann ghost p_j = p_i + Gw_i . (r_j - r_i): known up to p_i, which cancels in p_i - p_j.
-        b -= w * wall_gradient[i].dot(pair.r_ij);
-      } else if (!is_surface(j)) {
-        sys.col[w_at] = sys.row_of[j];
-        sys.val[w_at] = -w;
-        ++w_at;
+    PetscInt at = sys.row_ptr[r];
+    const PetscInt diag_at = at++;
+    double diag = 0.0, b = 0.0;
+    if (is_wall(p.kind[i])) {
+      // Adami's extrapolation (eq. 27) as an equation: p_w = sum_f a_wf (p_f + rho0 (g - a_w) . (r_w - r_f)).
+      double weight = 0.0;
+      for (auto k = nb.begin(i); k < nb.end(i); ++k)
+        if (is_fluid(p.kind[nb.index[k]])) weight += s.kernel.value((xi - p.position[nb.index[k]]).norm());
+      diag = wall_scale;
+      for (auto k = nb.begin(i); k < nb.end(i); ++k) {
+        const std::int32_t f = nb.index[k];
+        if (!is_fluid(p.kind[f])) continue;
+        const double a = wall_scale * s.kernel.value((xi - p.position[f]).norm()) / weight;
+        const Vec<Dim> gradient =
+            wall_pressure_gradient(rho0, s.gravity, in.wall_acceleration[i], in.wall_normal[i], p.pressure_gradient[f]);
+        b += a * gradient.dot(xi - p.position[f]);
+        if (is_surface(f)) {
+          b += a * in.dirichlet[f];
+          anchored[r] = 1;
+        } else {
+          sys.col[at] = sys.row_of[f];
+          sys.val[at] = -a;
+          ++at;
+        }
       }
-      // (a surface neighbour has p_s = 0: nothing moves to the right-hand side)
+    } else {
+      const bool surface = is_surface(i);
+      double div_u = 0.0;
+      Vec<Dim> first_moment = Vec<Dim>::Zero();
+      for (auto k = nb.begin(i); k < nb.end(i); ++k) {
+        const std::int32_t j = nb.index[k];
+        const PairGeometry<Dim> pair(s.kernel, xi, p.position[j]);
+        const double vj = s.volume(j);
+        const double w = -2.0 * vj * pair.laplacian_factor(eta2);
+        diag += w;
+        if (surface) continue;
+        div_u += vj * (in.u_star[j] - in.u_star[i]).dot(pair.grad);
+        first_moment += w * pair.r_ij;
+        if (is_unknown(j)) {
+          sys.col[at] = sys.row_of[j];
+          sys.val[at] = -w;
+          ++at;
+        } else {
+          b += w * in.dirichlet[j];  // a surface neighbour's known pressure
+          anchored[r] = 1;
+        }
+      }
+      // A particle with no neighbour is always a surface particle; keep its row well scaled anyway.
+      if (!(diag > 0.0)) diag = 1.0;
+      // Interior rows: divergence source (1-9), the consistency term m_i . G for supports cut by the surface,
+      // and the density-invariance source. Surface rows: the Dirichlet value.
+      b = surface ? diag * in.dirichlet[i] : b - (rho0 / dt) * div_u + first_moment.dot(hydrostatic) + in.source[i];
+      if (surface) anchored[r] = 1;
     }
-    // A particle with no fluid neighbour is always a surface particle; keep its row well scaled anyway.
-    if (!(diag > 0.0)) diag = 1.0;
     sys.col[diag_at] = sys.row_of[i];
     sys.val[diag_at] = diag;
-    // Interior rows: divergence source (1-9) and the consistency term m_i . G for supports cut by the surface.
-    sys.rhs[r] = surface ? 0.0 : b - (rho0 / dt) * div_u + first_moment.dot(hydrostatic);
+    sys.rhs[r] = b;
+  }
+
+  // Connected sets of rows without a Dirichlet row: pin the first row of each to its present pressure.
+  RowSets sets(n_rows);
+  for (PetscInt r = 0; r < n_rows; ++r) {
+    for (PetscInt k = sys.row_ptr[r] + 1; k < sys.row_ptr[r + 1]; ++k) {
+      const PetscInt c = sys.col[k] - sys.row_start;
+      if (c >= 0 && c < n_rows) sets.join(r, c);
+    }
+  }
+  std::vector<char> set_anchored(n_rows, 0);
+  for (PetscInt r = 0; r < n_rows; ++r)
+    if (anchored[r]) set_anchored[sets.find(r)] = 1;
+  sys.n_pinned = 0;
+  for (PetscInt r = 0; r < n_rows; ++r) {
+    if (sets.find(r) != r || set_anchored[r]) continue;
+    // Row r is the first of a set with no Dirichlet row: keep only its diagonal.
+    const PetscInt d = sys.row_ptr[r];
+    for (PetscInt k = d + 1; k < sys.row_ptr[r + 1]; ++k) sys.val[k] = 0.0;
+    sys.rhs[r] = sys.val[d] * p.pressure[sys.particle[r]];
+    ++sys.n_pinned;
   }
 }
 
 template void number_ppe_rows<2>(const ParticleSystem<2>&, PpeSystem&);
 template void number_ppe_rows<3>(const ParticleSystem<3>&, PpeSystem&);
-template void assemble_ppe<2>(const ParticleSystem<2>&, const std::vector<Vec<2>>&, const std::vector<Vec<2>>&, double,
-                              PpeSystem&);
-template void assemble_ppe<3>(const ParticleSystem<3>&, const std::vector<Vec<3>>&, const std::vector<Vec<3>>&, double,
-                              PpeSystem&);
+template void assemble_ppe<2>(const ParticleSystem<2>&, const PpeInput<2>&, double, PpeSystem&);
+template void assemble_ppe<3>(const ParticleSystem<3>&, const PpeInput<3>&, double, PpeSystem&);
+template double lattice_row_scale<2>(const Kernel<2>&, double);
+template double lattice_row_scale<3>(const Kernel<3>&, double);
 
 }  // namespace isph

@@ -1,27 +1,39 @@
 #pragma once
 // Assembly of the pressure Poisson equation (book eqs. 1-6, 1-8, 1-9, 1-10) for the ISPH projection.
 //
-// Unknowns are the pressures of the owned fluid particles, numbered in particle order after the rows of lower
-// ranks, so that almost every coupling is on-process. With w_ij = -2 V_j F_ij > 0 the weights of the Laplacian
-// (1-8), row i of A p = b is
+// Unknowns are the pressures of the owned fluid particles and of the owned *wet* wall particles (walls with at
+// least one fluid neighbour), numbered in particle order after the rows of lower ranks, so that almost every
+// coupling is on-process. With w_ij = -2 V_j F_ij > 0 the weights of the Laplacian (1-8):
 //
-//   interior particle:  sum_j w_ij (p_i - p_j) = -(rho0/dt) div(u*)_i + m_i . G                  (1-6, 1-8, 1-9)
-//       fluid j off the surface   -> matrix entries  A_ii += w_ij,  A_ij -= w_ij
-//       fluid j on the surface    -> A_ii += w_ij  (p_j = 0, Dirichlet)
-//       wall j                    -> b_i -= w_ij Gw_i . r_ij   (Neumann ghost p_j = p_i + Gw_i . (r_j - r_i))
-//   surface particle:   d_i p_i = 0 with d_i = sum_j w_ij (an identity row scaled like its neighbours)
+//   interior fluid particle i:
+//       sum_j w_ij (p_i - p_j) = -(rho0/dt) div(u*)_i + m_i . G + s_i                      (1-6, 1-8, 1-9)
+//       over fluid and wall neighbours j; a surface neighbour's pressure is its known Dirichlet value (moved to
+//       the right-hand side), every other neighbour's is an unknown
+//   surface fluid particle:  d_i p_i = d_i p_D,i   (a Dirichlet row scaled like its neighbours', d_i = sum_j w_ij)
+//   wet wall particle w:     k (p_w - sum_f a_wf p_f) = k sum_f a_wf G_wf . (r_w - r_f),
+//                            a_wf = W_wf / sum_f W_wf over the fluid neighbours f       (Adami et al. 2012, eq. 27)
+//                            G_wf: normal to the wall rho0 (g - a_w) . n_w, along it the fluid's own gradient
+//                            (wall_pressure_gradient() in boundary/wall_boundary.hpp)
 //
+// * The wall rows are Adami, Hu & Adams' (2012) extrapolation solved together with the fluid: a wall particle
+//   carries the kernel average of the fluid pressure around it, continued by the pressure gradient. A fluid
+//   particle pressed against a wall raises the pressure of the walls next to it with its own, so the wall pushes
+//   back harder the closer it is pressed; and fluid moving along a wall feels no force from it beyond the normal
+//   condition, since along the wall the fluid's own gradient is continued.
+//   k = the diagonal of an interior fluid row on the lattice, so that wall and fluid rows have the same scale.
 // * The divergence (1-9) runs over fluid and wall neighbours, walls with their virtual u* = v_w + dt g, so fluid
 //   resting on a wall sees no source and fluid moving into a wall sees compression (IsphScheme::predict).
-// * Gw_i = rho0 (g - a_w) is the pressure gradient the walls next to particle i impose: the Neumann condition
-//   dp/dn = rho0 (g - a_w) . n of a hydrostatically loaded, possibly accelerating wall.
-// * m_i = sum_j w_ij r_ij vanishes in a full support. Where the free surface cuts the support, sum_j w_ij (p_i - p_j)
-//   equals m_i . grad p for a linear pressure; the term m_i . G with G = rho0 g makes the discrete operator exact
-//   for hydrostatic pressure there (docs/theory.md, "consistency at the free surface").
+// * m_i = sum_j w_ij r_ij vanishes in a full support. Where the free surface cuts the support, sum_j w_ij (p_i -
+//   p_j) equals m_i . grad p for a linear pressure; the term m_i . G with G = rho0 g makes the discrete operator
+//   exact for hydrostatic pressure there (docs/theory.md, "consistency at the free surface").
+// * s_i is the density-invariance source of the scheme (IsphScheme, docs/theory.md), zero where not used.
+// * A connected set of rows with no Dirichlet row and no Dirichlet neighbour (fluid enclosed by walls: a periodic
+//   channel, a drop in a closed box) defines p only up to a constant; its first row is pinned to its present
+//   pressure, which makes the matrix non-singular without changing the pressure gradient the fluid sees.
 //
-// A = -lap is symmetric (uniform V, F_ij = F_ji), an M-matrix, and positive definite because every connected patch
-// of fluid touches at least one surface row: CG with BoomerAMG is the solver that fits. Surface rows stay in the
-// system so that its size does not change when particles join or leave the surface.
+// The wall rows make A non-symmetric (a_wf != w_fw); it keeps positive diagonals, non-positive off-diagonals and
+// zero row sums (an M-matrix), which BoomerAMG handles; the Krylov method is GMRES (pressure_solver.hpp). Surface
+// rows stay in the system so that its size does not change when particles join or leave the surface.
 #include <petscsys.h>
 
 #include <cstdint>
@@ -41,20 +53,32 @@ struct PpeSystem {
   std::vector<PetscInt> col;
   std::vector<PetscScalar> val;
   std::vector<PetscScalar> rhs;
-  std::vector<std::int32_t> particle;  ///< owned particle of each local row
-  std::vector<PetscInt> row_of;        ///< global row of every particle (owned and ghost), -1 for walls
-  bool has_dirichlet = true;           ///< some process has a surface row; otherwise p is defined up to a constant
+  std::vector<std::int32_t> particle;  ///< owned particle of each local row (fluid first, then wet walls)
+  std::vector<PetscInt> row_of;        ///< global row of every particle (owned and ghost), -1 for dry walls
+  std::int64_t n_pinned = 0;           ///< rows pinned because their connected set has no Dirichlet value
   std::int64_t ordering = 0;           ///< changes whenever the particle behind a row may have changed (reorder)
 };
 
-/// Number the fluid particles (rows) and fill `sys.row_of` for owned and ghost particles.
+/// What the scheme supplies besides the particles.
+template <int Dim>
+struct PpeInput {
+  std::vector<Vec<Dim>> u_star;             ///< intermediate velocity of every particle (walls: virtual u*)
+  std::vector<Vec<Dim>> wall_acceleration;  ///< every particle: the prescribed wall acceleration (fluid: unused)
+  std::vector<Vec<Dim>> wall_normal;        ///< every particle: the wall normal now (fluid: unused)
+  std::vector<double> dirichlet;            ///< every particle: the pressure of a surface particle's row
+  std::vector<double> source;               ///< owned particles: s_i, the density-invariance source (or 0)
+};
+
+/// Number the rows (owned fluid particles, then owned wet walls) and fill `sys.row_of` for owned and ghosts.
 template <int Dim>
 void number_ppe_rows(const ParticleSystem<Dim>& s, PpeSystem& sys);
 
-/// Assemble A and b as above. `u_star` holds the intermediate velocity of every particle (walls: their virtual
-/// u*), `wall_gradient` the wall pressure gradient Gw_i of every owned fluid particle.
+/// Assemble A and b as above; the particles' present pressures give the value of pinned rows.
 template <int Dim>
-void assemble_ppe(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_star,
-                  const std::vector<Vec<Dim>>& wall_gradient, double dt, PpeSystem& sys);
+void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double dt, PpeSystem& sys);
+
+/// k of the wall rows: the diagonal sum_j w_ij of a particle on the full lattice of spacing dx.
+template <int Dim>
+double lattice_row_scale(const Kernel<Dim>& kernel, double dx);
 
 }  // namespace isph

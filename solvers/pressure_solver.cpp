@@ -12,8 +12,11 @@ PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& option
     : comm_(comm), reuse_steps_(options.reuse_preconditioner) {
   ISPH_PETSC(KSPCreate(comm_, &ksp_));
   ISPH_PETSC(KSPSetOptionsPrefix(ksp_, "ppe_"));
-  // The assembled matrix is symmetric positive definite: CG is the Krylov method that fits it.
-  ISPH_PETSC(KSPSetType(ksp_, KSPCG));
+  // The wall rows make the matrix non-symmetric (ppe_assembly.hpp): GMRES, preconditioned on the right so that
+  // the residual it tests against rtol is the true residual ||b - A p||, whatever the preconditioner (and however
+  // stale a reused hierarchy is).
+  ISPH_PETSC(KSPSetType(ksp_, KSPGMRES));
+  ISPH_PETSC(KSPSetPCSide(ksp_, PC_RIGHT));
   PC pc;
   ISPH_PETSC(KSPGetPC(ksp_, &pc));
   ISPH_PETSC(PCSetType(pc, PCHYPRE));
@@ -99,7 +102,6 @@ void PressureSolver::build_matrix_coo(const PpeSystem& sys) {
 void PressureSolver::build_matrix(const PpeSystem& sys) {
   if (use_coo_) {
     build_matrix_coo(sys);
-    finish_matrix(sys);
     return;
   }
   if (a_) ISPH_PETSC(MatDestroy(&a_));
@@ -128,19 +130,6 @@ void PressureSolver::build_matrix(const PpeSystem& sys) {
   }
   ISPH_PETSC(MatAssemblyBegin(a_, MAT_FINAL_ASSEMBLY));
   ISPH_PETSC(MatAssemblyEnd(a_, MAT_FINAL_ASSEMBLY));
-  finish_matrix(sys);
-}
-
-void PressureSolver::finish_matrix(const PpeSystem& sys) {
-  ISPH_PETSC(MatSetOption(a_, MAT_SYMMETRIC, PETSC_TRUE));
-  // Fluid enclosed by walls (no free surface: a periodic channel, a closed box) has a pure-Neumann PPE whose
-  // solution is defined up to a constant; telling PETSc keeps the Krylov iterates in the range of A.
-  if (!sys.has_dirichlet) {
-    MatNullSpace constants;
-    ISPH_PETSC(MatNullSpaceCreate(comm_, PETSC_TRUE, 0, nullptr, &constants));
-    ISPH_PETSC(MatSetNullSpace(a_, constants));
-    ISPH_PETSC(MatNullSpaceDestroy(&constants));
-  }
 }
 
 void PressureSolver::check_system(const PpeSystem& sys, const std::vector<PetscScalar>& p) const {
@@ -179,13 +168,6 @@ PpeSolveResult PressureSolver::solve(const PpeSystem& sys, std::vector<PetscScal
   };
   load_guess();
 
-  if (!sys.has_dirichlet) {
-    // The right-hand side of a pure-Neumann problem must be compatible: remove its mean (the discrete
-    // divergence of u* integrates to the boundary flux only up to round-off and particle disorder).
-    MatNullSpace constants;
-    ISPH_PETSC(MatGetNullSpace(a_, &constants));
-    ISPH_PETSC(MatNullSpaceRemove(constants, b_));
-  }
   ISPH_PETSC(KSPSetOperators(ksp_, a_, a_));
   ISPH_PETSC(KSPSetReusePreconditioner(ksp_, setup ? PETSC_FALSE : PETSC_TRUE));
   ISPH_PETSC(KSPSolve(ksp_, b_, x_));

@@ -1,6 +1,6 @@
 #pragma once
-// The PETSc side of the pressure Poisson equation: a KSP with options prefix `ppe_`, by default conjugate
-// gradients preconditioned by hypre BoomerAMG (the assembled matrix is symmetric positive definite, see
+// The PETSc side of the pressure Poisson equation: a KSP with options prefix `ppe_`, by default GMRES
+// preconditioned on the right by hypre BoomerAMG (the assembled matrix is a non-symmetric M-matrix, see
 // ppe_assembly.hpp and docs/theory.md). Defaults are set in code and KSPSetFromOptions() is called last, so every
 // -ppe_ksp_* and -ppe_pc_* option on the command line wins.
 //
@@ -50,8 +50,6 @@ class PressureSolver {
  private:
   void build_matrix(const PpeSystem& sys);
   void build_matrix_coo(const PpeSystem& sys);
-  /// Symmetry flag and null space, after either assembly.
-  void finish_matrix(const PpeSystem& sys);
   void resize_vectors(const PpeSystem& sys);
   /// ISPH_VERIFY the sizes and column range of what is handed to PETSc.
   void check_system(const PpeSystem& sys, const std::vector<PetscScalar>& p) const;

@@ -14,6 +14,8 @@ struct StepReport {
   std::int64_t ksp_iterations = 0;
   double ksp_residual = 0.0;
   std::int64_t n_surface = 0;
+  std::int64_t n_collisions = 0;     ///< pairs the collision safety net acted on (this process)
+  std::int64_t n_wall_contacts = 0;  ///< particles moved back onto a wall face (this process)
 };
 
 template <int Dim>

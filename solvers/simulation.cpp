@@ -146,7 +146,8 @@ class Simulation {
     ksp_total_ += r.ksp_iterations;
     ksp_max_ = std::max(ksp_max_, r.ksp_iterations);
     outputs_->log_step({state_.step, state_.time, dt, r.ksp_iterations, r.ksp_residual, n_fluid_,
-                        system_.comm.sum(r.n_surface), step_seconds});
+                        system_.comm.sum(r.n_surface), step_seconds, system_.comm.sum(r.n_collisions),
+                        system_.comm.sum(r.n_wall_contacts)});
   }
 
   void delete_outside(std::int64_t removed) {

@@ -16,6 +16,7 @@
 
 #include "case/case.hpp"
 #include "geometry/scene.hpp"
+#include "operators/lattice_sums.hpp"
 #include "operators/sph_operators.hpp"
 #include "system/particle_system.hpp"
 
@@ -142,53 +143,10 @@ double divergence(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u, 
 constexpr double block_2d = 1.0, dx_2d = 0.02;
 constexpr double block_3d = 1.0, dx_3d = 0.05;
 
-/// Call f(r) for every vector r = k dx, k a non-zero integer vector, with |r| inside the kernel support: the
-/// neighbours of a particle on an infinite regular lattice, enumerated without any neighbour search.
-template <int Dim, class F>
-void for_each_lattice_vector(const isph::Kernel<Dim>& kernel, double dx, F&& f) {
-  const int n = static_cast<int>(std::ceil(kernel.support_radius() / dx));
-  std::array<int, Dim> k;
-  k.fill(-n);
-  while (true) {
-    Vec<Dim> r;
-    bool zero = true;
-    for (int d = 0; d < Dim; ++d) {
-      r[d] = k[d] * dx;
-      zero &= k[d] == 0;
-    }
-    if (!zero && r.norm() < kernel.support_radius()) f(r);
-    int d = 0;
-    while (d < Dim && ++k[d] > n) {
-      k[d] = -n;
-      ++d;
-    }
-    if (d == Dim) break;
-  }
-}
-
-/// The diagonal m of the moment matrix on an infinite lattice, M = m I (cubic symmetry makes it isotropic):
-/// m = -sum_k V W'(r)/r r_x^2. Its deviation from 1 is the lattice-sum error of the kernel's second moment.
-template <int Dim>
-double lattice_moment(const isph::Kernel<Dim>& kernel, double dx) {
-  double m = 0.0;
-  for_each_lattice_vector(kernel, dx, [&](const Vec<Dim>& r) {
-    m -= std::pow(dx, Dim) * kernel.derivative(r.norm()) / r.norm() * r[0] * r[0];
-  });
-  return m;
-}
-
-/// The factor c with which (1-8) reproduces the Laplacian of a quadratic on an infinite lattice:
-/// c = -(1/Dim) sum_k V F(r) r^2, F = r W'(r) / (r^2 + eta^2).
-template <int Dim>
-double lattice_laplacian_factor(const isph::Kernel<Dim>& kernel, double dx) {
-  const double eta2 = isph::laplacian_eta2(kernel.h());
-  double c = 0.0;
-  for_each_lattice_vector(kernel, dx, [&](const Vec<Dim>& r) {
-    const double rr = r.squaredNorm();
-    c -= std::pow(dx, Dim) * (std::sqrt(rr) * kernel.derivative(std::sqrt(rr)) / (rr + eta2)) * rr / Dim;
-  });
-  return c;
-}
+// for_each_lattice_vector, lattice_moment and lattice_laplacian_factor: src/operators/lattice_sums.hpp.
+using isph::for_each_lattice_vector;
+using isph::lattice_laplacian_factor;
+using isph::lattice_moment;
 
 template <int Dim>
 Vec<Dim> linear_coefficients() {

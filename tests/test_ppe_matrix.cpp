@@ -1,7 +1,7 @@
 // The pressure Poisson equation as assembled by solvers/ppe_assembly.hpp (book eqs. 1-6, 1-8, 1-9, 1-10), for
-// still water in an open tank: structure of the matrix (symmetry, zero row sums, Dirichlet rows at the surface,
-// M-matrix signs), the divergence source, and the hydrostatic pressure that solving it with PETSc
-// (solvers/pressure_solver.hpp) must give.
+// still water in an open tank: structure of the matrix (fluid rows then wet wall rows, symmetric fluid-fluid
+// couplings, zero row sums, Dirichlet rows at the surface, M-matrix signs, Adami wall rows), the divergence
+// source, and the hydrostatic pressure that solving it with PETSc (solvers/pressure_solver.hpp) must give.
 #include <catch2/catch.hpp>
 
 #include <petscsys.h>
@@ -17,6 +17,7 @@
 #include "case/case.hpp"
 #include "free_surface/free_surface.hpp"
 #include "geometry/scene.hpp"
+#include "operators/lattice_sums.hpp"
 #include "operators/sph_operators.hpp"
 #include "solvers/ppe_assembly.hpp"
 #include "solvers/pressure_solver.hpp"
@@ -89,13 +90,25 @@ std::vector<Vec<Dim>> make_u_star(const ParticleSystem<Dim>& s, bool linear_part
   return u;
 }
 
+/// The depth of the free surface above the top row's centres: p = rho0 g depth there (the scheme's default
+/// free_surface.surface_offset of half a spacing).
+template <int Dim>
+double surface_depth(const ParticleSystem<Dim>& s) {
+  return 0.5 * s.dx;
+}
+
 template <int Dim>
 PpeSystem assemble(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_star) {
-  // Gw_i = rho0 (g - a_w) with resting walls: rho0 g for every particle.
-  const std::vector<Vec<Dim>> wall_gradient(s.n_owned(), s.rho0 * s.gravity);
+  // Walls at rest with their geometric normals; surface particles carry rho0 g depth, the flat surface's value.
+  isph::PpeInput<Dim> in;
+  in.u_star = u_star;
+  in.wall_acceleration.assign(s.particles.size(), Vec<Dim>::Zero());
+  in.wall_normal = s.particles.wall_normal;
+  in.dirichlet.assign(s.particles.size(), s.rho0 * std::abs(s.gravity[Dim - 1]) * surface_depth(s));
+  in.source.assign(s.n_owned(), 0.0);
   PpeSystem sys;
   isph::number_ppe_rows(s, sys);
-  isph::assemble_ppe(s, u_star, wall_gradient, dt, sys);
+  isph::assemble_ppe(s, in, dt, sys);
   return sys;
 }
 
@@ -111,16 +124,29 @@ void check_matrix_structure(const char* text) {
   const auto& p = s.particles;
   INFO("dimension " << Dim);
 
-  // Numbering: one row per owned fluid particle, in particle order, none for walls.
+  // Numbering: one row per owned fluid particle in particle order, then one per wall particle with a fluid
+  // neighbour (wet); none for the other walls.
   const std::size_t n_fluid = p.count_kind(isph::Kind::fluid);
-  REQUIRE(sys.n_local == static_cast<PetscInt>(n_fluid));
+  std::size_t n_wet = 0;
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    if (!isph::is_wall(p.kind[i])) continue;
+    bool wet = false;
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k)
+      wet |= isph::is_fluid(p.kind[s.neighbours().index[k]]);
+    n_wet += wet;
+    CHECK((sys.row_of[i] >= 0) == wet);
+  }
+  REQUIRE(n_wet > 0);
+  REQUIRE(sys.n_local == static_cast<PetscInt>(n_fluid + n_wet));
   REQUIRE(sys.n_global == sys.n_local);  // one process
   REQUIRE(sys.row_start == 0);
-  REQUIRE(sys.row_ptr.size() == n_fluid + 1);
-  REQUIRE(sys.rhs.size() == n_fluid);
-  for (PetscInt r = 0; r < sys.n_local; ++r) REQUIRE(sys.row_of[sys.particle[r]] == r);
-  for (std::size_t i = 0; i < s.n_owned(); ++i)
-    if (isph::is_wall(p.kind[i])) REQUIRE(sys.row_of[i] == -1);
+  REQUIRE(sys.row_ptr.size() == sys.particle.size() + 1);
+  REQUIRE(sys.rhs.size() == sys.particle.size());
+  for (PetscInt r = 0; r < sys.n_local; ++r) {
+    REQUIRE(sys.row_of[sys.particle[r]] == r);
+    REQUIRE(isph::is_fluid(p.kind[sys.particle[r]]) == (r < static_cast<PetscInt>(n_fluid)));
+  }
+  CHECK(sys.n_pinned == 0);  // every patch of this tank touches the surface
 
   std::map<std::pair<PetscInt, PetscInt>, double> entry;
   for (PetscInt r = 0; r < sys.n_local; ++r)
@@ -131,18 +157,35 @@ void check_matrix_structure(const char* text) {
       REQUIRE(entry.emplace(std::make_pair(r, sys.col[k]), sys.val[k]).second);
     }
 
-  int n_surface = 0, n_plain = 0, n_next_to_surface = 0, asymmetric = 0, bad_sign = 0, bad_row_sum = 0;
-  int not_dominant = 0;
+  int n_surface = 0, n_plain = 0, n_next_to_surface = 0, n_wall = 0, asymmetric = 0, bad_sign = 0,
+      bad_row_sum = 0, bad_wall_row = 0, not_dominant = 0;
   double max_interior_diagonal = 0.0, min_surface_diagonal = 1e300;
+  const double wall_scale = isph::lattice_row_scale(s.kernel, s.dx);
+  const double p_surface = s.rho0 * std::abs(s.gravity[Dim - 1]) * surface_depth(s);
   for (PetscInt r = 0; r < sys.n_local; ++r) {
     const std::int32_t i = sys.particle[r];
     const double diagonal = entry.at({r, r});
     CHECK(diagonal > 0.0);
+    double row_sum = 0.0, off_diagonal = 0.0;
+    for (PetscInt k = sys.row_ptr[r]; k < sys.row_ptr[r + 1]; ++k) {
+      row_sum += sys.val[k];
+      if (sys.col[k] == r) continue;
+      off_diagonal += std::abs(sys.val[k]);
+      // M-matrix: off-diagonal entries -w_ij (fluid rows) or -k a_wf (wall rows), negative.
+      bad_sign += !(sys.val[k] < 0.0);
+    }
+    if (isph::is_wall(p.kind[i])) {
+      // Adami row k (p_w - sum_f a_wf p_f): diagonal k, the weights a_wf of its unknown fluid neighbours summing
+      // to at most 1 (to 1 exactly, up to rounding, where no fluid neighbour is on the surface).
+      ++n_wall;
+      bad_wall_row += std::abs(diagonal - wall_scale) > 1e-12 * wall_scale || off_diagonal > wall_scale * (1 + 1e-12);
+      continue;
+    }
     if (is_surface(s, i)) {
-      // Dirichlet row p_i = 0: a single (positive) diagonal entry and a zero right-hand side.
+      // Dirichlet row d_i p_i = d_i p_D: a single (positive) diagonal entry.
       ++n_surface;
       CHECK(sys.row_ptr[r + 1] - sys.row_ptr[r] == 1);
-      CHECK(sys.rhs[r] == 0.0);
+      CHECK(sys.rhs[r] == Approx(diagonal * p_surface).epsilon(1e-14));
       min_surface_diagonal = std::min(min_surface_diagonal, diagonal);
       continue;
     }
@@ -150,23 +193,18 @@ void check_matrix_structure(const char* text) {
     bool touches_surface = false;
     for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k)
       touches_surface |= is_surface(s, s.neighbours().index[k]);
-    double row_sum = 0.0, off_diagonal = 0.0;
     for (PetscInt k = sys.row_ptr[r]; k < sys.row_ptr[r + 1]; ++k) {
-      row_sum += sys.val[k];
-      if (sys.col[k] == r) continue;
-      off_diagonal += std::abs(sys.val[k]);
-      // M-matrix: off-diagonal entries -w_ij with w_ij > 0 for every neighbour strictly inside the support.
-      bad_sign += !(sys.val[k] < 0.0);
-      // Symmetry: F_ij = F_ji and V_i = V_j, so A_ij = A_ji up to rounding (in fact bit for bit: the pair terms
-      // are computed from r_ij and r_ji = -r_ij with the same floating-point operations). 1e-13 relative.
+      if (sys.col[k] == r || !isph::is_fluid(p.kind[sys.particle[sys.col[k]]])) continue;
+      // Fluid-fluid couplings are symmetric: F_ij = F_ji and V_i = V_j, so A_ij = A_ji up to rounding (in fact bit
+      // for bit: the pair terms come from r_ij and r_ji = -r_ij with the same operations). 1e-13 relative.
       const auto transpose = entry.find({sys.col[k], r});
       asymmetric += transpose == entry.end() || std::abs(transpose->second - sys.val[k]) > 1e-13 * std::abs(sys.val[k]);
     }
-    // Weak diagonal dominance (with non-positive off-diagonals this makes A an M-matrix once a surface row pins
+    // Weak diagonal dominance (with non-positive off-diagonals this makes A an M-matrix once a Dirichlet row pins
     // every connected patch); tolerance: rounding of a sum of ~20-80 terms.
     not_dominant += diagonal < off_diagonal * (1.0 - 1e-12);
     if (touches_surface) {
-      // The weights of surface neighbours stay on the diagonal (p_s = 0): strictly dominant.
+      // The weights of surface neighbours stay on the diagonal (their pressure is known): strictly dominant.
       ++n_next_to_surface;
       CHECK(row_sum > 1e-3 * diagonal);
     } else {
@@ -175,17 +213,19 @@ void check_matrix_structure(const char* text) {
       bad_row_sum += std::abs(row_sum) > 1e-12 * diagonal;
     }
   }
-  std::printf("dimension %d: PPE with %d rows: %d surface, %d next to the surface, %d others\n", Dim,
-              static_cast<int>(sys.n_local), n_surface, n_next_to_surface, n_plain);
+  std::printf("dimension %d: PPE with %d rows: %d surface, %d next to the surface, %d others, %d wet walls\n", Dim,
+              static_cast<int>(sys.n_local), n_surface, n_next_to_surface, n_plain, n_wall);
   CHECK(n_surface > 0);
   CHECK(n_next_to_surface > 0);
   CHECK(n_plain > n_surface);
+  CHECK(n_wall == static_cast<int>(n_wet));
   CHECK(asymmetric == 0);
   CHECK(bad_sign == 0);
   CHECK(bad_row_sum == 0);
+  CHECK(bad_wall_row == 0);
   CHECK(not_dominant == 0);
-  // A surface row is scaled like its neighbours' rows (d_i = sum_j w_ij over fluid j): it has about half a support
-  // of fluid, so its diagonal lies between a quarter of and the largest interior diagonal.
+  // A surface row is scaled like its neighbours' rows (d_i = sum_j w_ij): it has about half a support, so its
+  // diagonal lies between a quarter of and the largest interior diagonal.
   CHECK(min_surface_diagonal > 0.25 * max_interior_diagonal);
 
   // Source term of a row whose support is a full lattice of fluid, away from walls and surface (so that the wall
@@ -200,6 +240,7 @@ void check_matrix_structure(const char* text) {
   int deep = 0;
   for (PetscInt r = 0; r < sys.n_local; ++r) {
     const std::int32_t i = sys.particle[r];
+    if (!isph::is_fluid(p.kind[i])) continue;
     bool clear = s.neighbours().count(i) == full_support && !is_surface(s, i);
     for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
       const std::int32_t j = s.neighbours().index[k];
@@ -227,8 +268,8 @@ void check_matrix_structure(const char* text) {
 template <int Dim>
 void check_hydrostatic_solution(const char* text) {
   const auto s = make_tank<Dim>(text);
-  // u* = dt g for fluid and walls alike: no divergence, so the pressure is driven by the wall Neumann terms and the
-  // free-surface consistency term m_i . G alone.
+  // u* = dt g for fluid and walls alike: no divergence, so the pressure is driven by the surface values, the wall
+  // rows' hydrostatic continuation and the free-surface consistency term m_i . G alone.
   const auto sys = assemble(s, make_u_star(s, false));
   isph::Case::PressureSolver options;
   options.rtol = 1e-12;
@@ -242,34 +283,36 @@ void check_hydrostatic_solution(const char* text) {
 
   const auto& p = s.particles;
   double y_top = -1e300;
-  for (std::int32_t i : sys.particle) y_top = std::max(y_top, p.position[i][Dim - 1]);
+  for (std::int32_t i : sys.particle)
+    if (isph::is_fluid(p.kind[i])) y_top = std::max(y_top, p.position[i][Dim - 1]);
   const double g = std::abs(s.gravity[Dim - 1]);
-  const double p_bottom = s.rho0 * g * (y_top - s.dx / 2);
+  const double eta = y_top + surface_depth(s);  // the free surface
+  const double p_bottom = s.rho0 * g * eta;
   double worst = 0.0;
   for (PetscInt r = 0; r < sys.n_local; ++r) {
     const double y = p.position[sys.particle[r]][Dim - 1];
-    worst = std::max(worst, std::abs(pressure[r] - s.rho0 * g * (y_top - y)));
+    worst = std::max(worst, std::abs(pressure[r] - s.rho0 * g * (eta - y)));
   }
   std::printf(
-      "dimension %d: hydrostatic PPE solution, max |p - rho0 g (y_top - y)| = %.3e Pa (%.1e of the bottom "
-      "pressure %.1f Pa)\n",
+      "dimension %d: hydrostatic PPE solution, max |p - rho0 g (eta - y)| = %.3e Pa (%.1e of the bottom "
+      "pressure %.1f Pa), fluid and wall rows\n",
       Dim, worst, worst / p_bottom, p_bottom);
-  // The linear hydrostatic field satisfies every row exactly: surface rows p = 0 on the top row y_top; interior
-  // rows because the Neumann ghosts p_j = p_i + rho0 g . (r_j - r_i) reproduce it at the walls and m_i . G is
-  // exactly what the missing neighbours above a cut support would contribute (ppe_assembly.hpp). What remains is
-  // the solver's error: relative residual 1e-12 times cond(A) ~ (H/dx)^2 ~ 1e3 bounds it by ~1e-9 of p_bottom
-  // (measured: 1e-13). The bound 1e-8 p_bottom is far below the O(dx/H) ~ 5% error a missing or wrongly signed
-  // wall or surface term leaves.
+  // The linear hydrostatic field satisfies every row exactly: surface rows p = rho0 g depth on the top row;
+  // interior rows because m_i . G is exactly what the missing neighbours above a cut support would contribute;
+  // wall rows because Adami's extrapolation with the normal gradient and the fluid's own gradient along the wall
+  // (the fluid is at rest: rho0 g both ways) is exact for a linear field (ppe_assembly.hpp). What remains is the
+  // solver's error: relative residual 1e-12 times cond(A) ~ (H/dx)^2 ~ 1e3 bounds it by ~1e-9 of p_bottom. The
+  // bound 1e-8 p_bottom is far below the O(dx/H) ~ 5% error a missing or wrongly signed wall or surface term leaves.
   CHECK(worst < 1e-8 * p_bottom);
 }
 
 }  // namespace
 
-TEST_CASE("PPE matrix of water in an open 2D tank is symmetric, zero-row-sum and an M-matrix", "[ppe]") {
+TEST_CASE("PPE matrix of water in an open 2D tank: fluid and Adami wall rows, zero row sums, an M-matrix", "[ppe]") {
   check_matrix_structure<2>(tank_2d);
 }
 
-TEST_CASE("PPE matrix of water in an open 3D tank is symmetric, zero-row-sum and an M-matrix", "[ppe]") {
+TEST_CASE("PPE matrix of water in an open 3D tank: fluid and Adami wall rows, zero row sums, an M-matrix", "[ppe]") {
   check_matrix_structure<3>(tank_3d);
 }
 

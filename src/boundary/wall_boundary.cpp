@@ -8,12 +8,14 @@ void wall_motion(ParticleSystem<Dim>& s, double t, WallMotion<Dim>& motion, bool
   const std::size_t n = s.n_owned();
   motion.velocity.assign(n, Vec<Dim>::Zero());
   motion.acceleration.assign(n, Vec<Dim>::Zero());
+  motion.normal.assign(p.wall_normal.begin(), p.wall_normal.begin() + n);
   std::vector<RigidState<Dim>> states;
   for (const auto& g : s.groups) states.push_back(g.at(t));
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_wall(p.kind[i]) || p.group[i] < 0 || !s.groups[p.group[i]].motion) continue;
     Vec<Dim> r;
     states[p.group[i]].point(p.reference[i], r, motion.velocity[i], motion.acceleration[i]);
+    motion.normal[i] = states[p.group[i]].direction(p.wall_normal[i]);
     if (move) {
       p.position[i] = r;
       p.velocity[i] = motion.velocity[i];
@@ -21,6 +23,7 @@ void wall_motion(ParticleSystem<Dim>& s, double t, WallMotion<Dim>& motion, bool
   }
   s.halo().update(motion.velocity, n);
   s.halo().update(motion.acceleration, n);
+  s.halo().update(motion.normal, n);
 }
 
 template <int Dim>
@@ -54,17 +57,17 @@ void extrapolate_wall_pressure(ParticleSystem<Dim>& s, const WallMotion<Dim>& mo
   for (std::int64_t w = 0; w < n; ++w) {
     if (!is_wall(p.kind[w])) continue;
     double sum_w = 0.0, sum_p = 0.0;
-    Vec<Dim> sum_rho_r = Vec<Dim>::Zero();
     for (auto k = s.neighbours().begin(w); k < s.neighbours().end(w); ++k) {
       const std::int32_t f = s.neighbours().index[k];
       if (!is_fluid(p.kind[f])) continue;
       const Vec<Dim> r_wf = p.position[w] - p.position[f];
       const double wf = s.kernel.value(r_wf.norm());
+      const Vec<Dim> gradient = wall_pressure_gradient(p.density[f], s.gravity, motion.acceleration[w],
+                                                       motion.normal[w], p.pressure_gradient[f]);
       sum_w += wf;
-      sum_p += wf * p.pressure[f];
-      sum_rho_r += wf * p.density[f] * r_wf;
+      sum_p += wf * (p.pressure[f] + gradient.dot(r_wf));
     }
-    p.pressure[w] = sum_w > 0.0 ? (sum_p + (s.gravity - motion.acceleration[w]).dot(sum_rho_r)) / sum_w : 0.0;
+    p.pressure[w] = sum_w > 0.0 ? sum_p / sum_w : 0.0;
   }
   s.halo().update(p.pressure, s.n_owned());
 }

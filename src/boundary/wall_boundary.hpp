@@ -6,9 +6,10 @@
 // field values are extrapolated from the fluid around them, by Shepard interpolation over fluid neighbours f:
 //
 //   velocity (no-slip, for viscous terms):  u_w = 2 v_w - sum_f u_f W_wf / sum_f W_wf             (Adami eq. 22-23)
-//   pressure:  p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf] / sum_f W_wf            (Adami eq. 27)
+//   pressure:  p_w = sum_f [p_f + G_wf . r_wf] W_wf / sum_f W_wf                                   (Adami eq. 27)
 //
-// with v_w, a_w the prescribed wall velocity and acceleration and r_wf = r_w - r_f. The pressure term carries the
+// with v_w the prescribed wall velocity, r_wf = r_w - r_f and G_wf the pressure gradient continued through the
+// wall: normal to it rho_f (g - a_w) . n_w, along it the fluid's own gradient (wall_pressure_gradient()). The pressure term carries the
 // hydrostatic (and wall-acceleration) pressure gradient through the wall, so that a fluid at rest sees no net
 // force from its wall neighbours. How the ISPH pressure equation uses the same idea is in docs/theory.md.
 #include <vector>
@@ -23,7 +24,22 @@ template <int Dim>
 struct WallMotion {
   std::vector<Vec<Dim>> velocity;
   std::vector<Vec<Dim>> acceleration;
+  std::vector<Vec<Dim>> normal;  ///< the wall normal now (towards the fluid), rotated with the wall's motion
 };
+
+/// The pressure gradient with which the pressure of fluid particle f is continued to wall particle w (the term
+/// of Adami et al.'s eq. 27). Normal to the wall it is the boundary condition dp/dn = rho (g - a_w) . n; along
+/// the wall it is the fluid's own pressure gradient `fluid_gradient` (of the last step). Adami et al. write
+/// rho (g - a_w) for both, which holds for fluid at rest on the wall but puts a spurious tangential force on fluid
+/// that moves along it (a block falling beside a wall has no pressure at all). A wall particle without a normal
+/// (frames written before normals existed) keeps Adami's vector.
+template <int Dim>
+Vec<Dim> wall_pressure_gradient(double rho, const Vec<Dim>& gravity, const Vec<Dim>& wall_acceleration,
+                                const Vec<Dim>& normal, const Vec<Dim>& fluid_gradient) {
+  const Vec<Dim> gw = rho * (gravity - wall_acceleration);
+  if (!(normal.squaredNorm() > 0.0)) return gw;
+  return fluid_gradient - fluid_gradient.dot(normal) * normal + gw.dot(normal) * normal;
+}
 
 /// Velocity and acceleration of every wall particle at time t from its group's prescribed motion (fluid entries are
 /// left zero); with `move`, wall particles are also placed at their position r(t).

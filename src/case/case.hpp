@@ -81,6 +81,7 @@ struct Case {
     static double default_threshold(int dimension) { return dimension == 2 ? 1.5 : 2.4; }
     double threshold = default_threshold(2);  ///< div(r) below this flags a surface particle
     bool scan = true;                         ///< Marrone et al. (2010) umbrella scan after the div(r) test
+    double surface_offset = 0.5;  ///< depth of a surface particle's centre below the free surface, in dx
   } free_surface;
 
   struct PressureSolver {
@@ -89,6 +90,8 @@ struct Case {
     int max_iterations = 1000;
     /// Steps one BoomerAMG hierarchy serves before it is rebuilt (1: every step); see PressureSolver.
     int reuse_preconditioner = 5;
+    /// alpha of the density-invariance source alpha rho0 (C_i / C0 - 1) / dt^2 (Asai et al. 2012)
+    double density_relaxation = 0.0;
   } pressure_solver;
 
   struct Collision {

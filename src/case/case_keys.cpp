@@ -143,6 +143,13 @@ void declare_keys(V& v, Case& c) {
   v.boolean(
       {"free_surface", "scan", "Whether to run the umbrella scan of Marrone et al. (2010) after the div(r) test."},
       c.free_surface.scan);
+  v.number({"free_surface", "surface_offset",
+            "Depth of a surface particle's centre below the free surface, in units of dx: a particle stands for a "
+            "volume dx^dim, so the surface of the water lies half a spacing above the top particles. The ISPH "
+            "scheme gives a surface particle the pressure at that depth, rho0 d (g - a) . (-n), with a its "
+            "acceleration and n the outward normal, so that p = 0 holds on the surface itself (docs/theory.md); "
+            "0 puts p = 0 on the particle centres."},
+           c.free_surface.surface_offset, Allowed::range(0.0, 1.0));
 
   v.number({"pressure_solver", "rtol", "Relative tolerance of the KSP (PETSc `rtol`)."}, c.pressure_solver.rtol,
            Allowed::range(1e-15, 0.1));
@@ -158,6 +165,13 @@ void declare_keys(V& v, Case& c) {
              "meets the same tolerance either way; the default was chosen by measurement "
              "([benchmarks.md](benchmarks.md))."},
             c.pressure_solver.reuse_preconditioner, 1, 1000);
+  v.number({"pressure_solver", "density_relaxation",
+            "alpha of the density-invariance source added to the divergence source of the pressure equation, "
+            "alpha rho0 (C_i / C0 - 1) / dt^2 (Asai et al. 2012), with C_i the kernel sum of a particle and C0 its "
+            "value on the undisturbed lattice: a particle set that has drifted from uniform volume is pushed back "
+            "towards it, a fraction alpha of the error per step. Applied to particles whose support holds no "
+            "surface particle; 0 turns it off."},
+           c.pressure_solver.density_relaxation, Allowed::range(0.0, 1.0));
 
   v.choice({"wcsph", "equation_of_state", "Equation of state (book eq. 1-1), with gamma = 7 for Tait."},
            c.wcsph.equation_of_state, {"tait", "linear"});

@@ -40,13 +40,15 @@ std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const Case::FreeSurface
   out.div_r.assign(n, static_cast<double>(Dim));
   out.normal.assign(n, Vec<Dim>::Zero());
   out.correction.assign(n, Mat<Dim>::Identity());
+  out.kernel_sum.assign(n, 0.0);
+  out.near_surface.assign(n, 0);
   std::int64_t n_surface = 0;
 
 #pragma omp parallel for schedule(static) reduction(+ : n_surface)
   for (std::int64_t i = 0; i < n; ++i) {
     p.free_surface[i] = 0;
     if (!is_fluid(p.kind[i])) continue;
-    double div_r = 0.0;
+    double div_r = 0.0, kernel_sum = s.volume(i) * s.kernel.value(0.0);
     Vec<Dim> grad_c = Vec<Dim>::Zero();
     Mat<Dim> moment = Mat<Dim>::Zero();
     for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
@@ -55,9 +57,11 @@ std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const Case::FreeSurface
       const double vj = s.volume(j);
       div_r -= vj * pair.r_ij.dot(pair.grad);
       grad_c += vj * pair.grad;
+      kernel_sum += vj * pair.w;
       moment -= vj * pair.grad * pair.r_ij.transpose();
     }
     out.div_r[i] = div_r;
+    out.kernel_sum[i] = kernel_sum;
     out.correction[i] = gradient_correction<Dim>(moment);
     const double norm = grad_c.norm();
     // |grad C| ~ 1/h at a surface and ~0 deep inside; only a normal with a clear direction is kept.
@@ -75,6 +79,16 @@ std::int64_t detect_free_surface(ParticleSystem<Dim>& s, const Case::FreeSurface
   }
   // Ghost copies must carry their source's flag: the PPE of a neighbour reads it.
   s.halo().update(p.free_surface, s.n_owned());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!is_fluid(p.kind[i])) continue;
+    bool near = p.free_surface[i] != 0;
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i) && !near; ++k) {
+      const std::int32_t j = s.neighbours().index[k];
+      near = is_fluid(p.kind[j]) && p.free_surface[j];
+    }
+    out.near_surface[i] = near;
+  }
   return n_surface;
 }
 

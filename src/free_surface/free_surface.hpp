@@ -31,6 +31,9 @@ template <int Dim>
 struct FreeSurfaceFields {
   std::vector<double> div_r;     ///< divergence of position, per owned particle (walls: Dim)
   std::vector<Vec<Dim>> normal;  ///< outward unit normal (zero where undefined)
+  std::vector<double> kernel_sum;  ///< C_i = sum_j V_j W_ij over fluid and walls, self included
+  /// whether a surface particle lies in the support (the support is cut by the surface)
+  std::vector<std::uint8_t> near_surface;
   /// Kernel-gradient correction L_i = M_i^{-1} (sph_operators.hpp) of every owned particle, from the same sums;
   /// the ISPH pressure gradient reuses it at the same positions (the divergence in the PPE source is uncorrected).
   std::vector<Mat<Dim>> correction;

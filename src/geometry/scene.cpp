@@ -88,7 +88,27 @@ double signed_distance(const std::vector<Segment>& segments, const Vec<2>& x) {
   return sign * best;
 }
 
-/// Call f(point, is_wall) for every lattice point of a block.
+/// The wall normal (out of the solid, towards the fluid) at a wall point of a box-shaped block: for a tank, the
+/// direction from the point to the nearest point of the empty interior; for a wall_box, the outward normal of the
+/// nearest face, averaged over equally near faces (an edge or a corner).
+template <int Dim>
+Vec<Dim> box_wall_normal(const GeometryBlock& g, const Vec<Dim>& x) {
+  Vec<Dim> n = Vec<Dim>::Zero();
+  if (g.type == GeometryBlock::Type::tank) {
+    for (int d = 0; d < Dim; ++d) n[d] = std::clamp(x[d], g.min[d], g.max[d]) - x[d];
+  } else {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int d = 0; d < Dim; ++d) nearest = std::min({nearest, x[d] - g.min[d], g.max[d] - x[d]});
+    for (int d = 0; d < Dim; ++d) {
+      if (x[d] - g.min[d] <= nearest * (1 + 1e-9)) n[d] -= 1.0;
+      if (g.max[d] - x[d] <= nearest * (1 + 1e-9)) n[d] += 1.0;
+    }
+  }
+  const double norm = n.norm();
+  return norm > 0.0 ? Vec<Dim>(n / norm) : n;
+}
+
+/// Call f(point, is_wall, wall normal) for every lattice point of a block (the normal is zero for fluid points).
 template <int Dim, class F>
 void for_each_block_point(const Case& c, const GeometryBlock& g, F&& f) {
   const double dx = c.particle_spacing;
@@ -126,7 +146,7 @@ void for_each_block_point(const Case& c, const GeometryBlock& g, F&& f) {
               }
             if (clash) continue;
             segment_points.push_back(x);
-            f(x, true);
+            f(x, true, Vec<2>(-s.solid_normal));
           }
         // Points of one segment never clash with each other (spacing >= dx along and across it): register them
         // only once the segment is done.
@@ -158,7 +178,7 @@ void for_each_block_point(const Case& c, const GeometryBlock& g, F&& f) {
       x[d] = axes[d][k[d]].x;
       wall |= axes[d][k[d]].wall;
     }
-    f(x, wall);
+    f(x, wall, wall || g.type == GeometryBlock::Type::wall_box ? box_wall_normal<Dim>(g, x) : Vec<Dim>::Zero());
     int d = 0;
     while (d < Dim && ++k[d] == axes[d].size()) {
       k[d] = 0;
@@ -242,6 +262,8 @@ Scene<Dim> build_scene(const Case& c) {
   auto& p = scene.particles;
   const double rho = c.fluid.density;
   const double mass = rho * std::pow(dx, Dim);
+  Vec<Dim> gravity;
+  for (int d = 0; d < Dim; ++d) gravity[d] = c.gravity[d];
   std::int64_t next_id = 0;
   double fluid_lo = std::numeric_limits<double>::infinity(), fluid_hi = -fluid_lo;
 
@@ -259,9 +281,10 @@ Scene<Dim> build_scene(const Case& c) {
     scene.groups.push_back(group);
     const Kind kind = group.motion ? Kind::moving_wall : Kind::fixed_wall;
     const RigidState<Dim> start = group.at(0.0);
-    for_each_block_point<Dim>(c, g, [&](const Vec<Dim>& x, bool wall) {
+    for_each_block_point<Dim>(c, g, [&](const Vec<Dim>& x, bool wall, const Vec<Dim>& normal) {
       if (g.type == GeometryBlock::Type::tank && !wall) return;
       p.add(x, kind, gi, mass, rho, next_id++);
+      p.wall_normal.back() = normal;
       Vec<Dim> r, v, a;
       start.point(x, r, v, a);
       p.velocity.back() = v;
@@ -277,7 +300,7 @@ Scene<Dim> build_scene(const Case& c) {
     Vec<Dim> u0;
     for (int d = 0; d < Dim; ++d) u0[d] = g.velocity[d];
     const std::size_t before = p.size();
-    for_each_block_point<Dim>(c, g, [&](const Vec<Dim>& x, bool) {
+    for_each_block_point<Dim>(c, g, [&](const Vec<Dim>& x, bool, const Vec<Dim>&) {
       if (g.has_surface_wave) {
         // Keep the particles whose cell centre lies below eta(x) = A cos(2 pi x / L + phase) above the box top.
         const double eta = g.wave_amplitude * std::cos(2.0 * M_PI * x[0] / g.wave_length + g.wave_phase);
@@ -285,6 +308,7 @@ Scene<Dim> build_scene(const Case& c) {
       }
       p.add(x, Kind::fluid, -1, mass, rho, next_id++);
       p.velocity.back() = u0;
+      p.pressure_gradient.back() = rho * gravity;  // hydrostatic until a scheme computes it
       block_of_particle.push_back(static_cast<int>(b));
     });
     if (p.size() == before)

@@ -30,6 +30,17 @@ void RigidState<Dim>::point(const Vec<Dim>& r0, Vec<Dim>& r, Vec<Dim>& v, Vec<Di
   }
 }
 
+template <int Dim>
+Vec<Dim> RigidState<Dim>::direction(const Vec<Dim>& d0) const {
+  Vec<Dim> d = d0;
+  if (Dim == 2 && angle != 0.0) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    d[0] = c * d0[0] - s * d0[1];
+    d[1] = s * d0[0] + c * d0[1];
+  }
+  return d;
+}
+
 double wave_number(double period, double depth, double gravity) {
   const double omega = 2.0 * M_PI / period;
   // Newton on f(k) = g k tanh(k h) - omega^2, from the deep-water value (f is increasing and convex in k).

@@ -40,6 +40,8 @@ struct RigidState {
 
   /// Position, velocity and acceleration of a point with reference position r0.
   void point(const Vec<Dim>& r0, Vec<Dim>& r, Vec<Dim>& v, Vec<Dim>& a) const;
+  /// A direction fixed in the body (d0 at t = 0), as it is now: rotated, never translated.
+  Vec<Dim> direction(const Vec<Dim>& d0) const;
 };
 
 /// Parameters of a motion as read from the case file.

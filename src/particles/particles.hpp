@@ -52,6 +52,11 @@ class Particles {
   std::vector<std::int64_t> id;     ///< stable across frames and reorderings
   std::vector<std::uint8_t> free_surface;
   std::vector<Vec<Dim>> reference;  ///< walls: position at t = 0, which a prescribed motion maps to r(t)
+  /// walls: unit normal of the wall face at t = 0, pointing out of the solid towards the fluid (zero for fluid)
+  std::vector<Vec<Dim>> wall_normal;
+  /// fluid: the pressure gradient of the last step (the corrected SPH gradient of the ISPH correction; rho0 g
+  /// at the start), with which the pressure is continued through walls and up to the free surface
+  std::vector<Vec<Dim>> pressure_gradient;
 
   /// Apply f(name, role, array) to every field array. This is the one list of fields: resizing, permuting
   /// (reordering by cell), ghost copies, add(), and the frame writer and reader (where `name` is the dataset name)
@@ -104,6 +109,8 @@ class Particles {
     f("group", FrameRole::restart, self.group);
     f("mass", FrameRole::restart, self.mass);
     f("reference_position", FrameRole::restart, self.reference);
+    f("wall_normal", FrameRole::restart, self.wall_normal);
+    f("pressure_gradient", FrameRole::restart, self.pressure_gradient);
   }
 
   std::size_t n_owned_ = 0;
