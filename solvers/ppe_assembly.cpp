@@ -172,6 +172,21 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
   std::vector<char> set_anchored(n_rows, 0);
   for (PetscInt r = 0; r < n_rows; ++r)
     if (anchored[r]) set_anchored[sets.find(r)] = 1;
+  // A floating set's equations are compatible only if its sources balance: the discrete divergence of u* sums
+  // to the boundary flux only up to round-off and particle disorder. Remove the mean source of its fluid rows
+  // (the left null vector of the fluid-fluid block, which is symmetric, is the constant), so that pinning a row
+  // below does not collect the whole imbalance into that one particle.
+  std::vector<double> source_sum(n_rows, 0.0), fluid_rows(n_rows, 0.0);
+  for (PetscInt r = 0; r < n_rows; ++r) {
+    const PetscInt root = sets.find(r);
+    if (set_anchored[root] || !is_fluid(p.kind[sys.particle[r]])) continue;
+    source_sum[root] += sys.rhs[r];
+    fluid_rows[root] += 1.0;
+  }
+  for (PetscInt r = 0; r < n_rows; ++r) {
+    const PetscInt root = sets.find(r);
+    if (!set_anchored[root] && is_fluid(p.kind[sys.particle[r]])) sys.rhs[r] -= source_sum[root] / fluid_rows[root];
+  }
   sys.n_pinned = 0;
   for (PetscInt r = 0; r < n_rows; ++r) {
     if (sets.find(r) != r || set_anchored[r]) continue;

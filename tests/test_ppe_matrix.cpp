@@ -157,8 +157,8 @@ void check_matrix_structure(const char* text) {
       REQUIRE(entry.emplace(std::make_pair(r, sys.col[k]), sys.val[k]).second);
     }
 
-  int n_surface = 0, n_plain = 0, n_next_to_surface = 0, n_wall = 0, asymmetric = 0, bad_sign = 0,
-      bad_row_sum = 0, bad_wall_row = 0, not_dominant = 0;
+  int n_surface = 0, n_plain = 0, n_next_to_surface = 0, n_wall = 0, asymmetric = 0, bad_sign = 0, bad_row_sum = 0,
+      bad_wall_row = 0, not_dominant = 0;
   double max_interior_diagonal = 0.0, min_surface_diagonal = 1e300;
   const double wall_scale = isph::lattice_row_scale(s.kernel, s.dx);
   const double p_surface = s.rho0 * std::abs(s.gravity[Dim - 1]) * surface_depth(s);

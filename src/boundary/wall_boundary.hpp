@@ -9,9 +9,9 @@
 //   pressure:  p_w = sum_f [p_f + G_wf . r_wf] W_wf / sum_f W_wf                                   (Adami eq. 27)
 //
 // with v_w the prescribed wall velocity, r_wf = r_w - r_f and G_wf the pressure gradient continued through the
-// wall: normal to it rho_f (g - a_w) . n_w, along it the fluid's own gradient (wall_pressure_gradient()). The pressure term carries the
-// hydrostatic (and wall-acceleration) pressure gradient through the wall, so that a fluid at rest sees no net
-// force from its wall neighbours. How the ISPH pressure equation uses the same idea is in docs/theory.md.
+// wall: normal to it rho_f (g - a_w) . n_w, along it the fluid's own gradient (wall_pressure_gradient()). The pressure
+// term carries the hydrostatic (and wall-acceleration) pressure gradient through the wall, so that a fluid at rest sees
+// no net force from its wall neighbours. How the ISPH pressure equation uses the same idea is in docs/theory.md.
 #include <vector>
 
 #include "core/vec.hpp"

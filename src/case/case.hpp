@@ -81,7 +81,7 @@ struct Case {
     static double default_threshold(int dimension) { return dimension == 2 ? 1.5 : 2.4; }
     double threshold = default_threshold(2);  ///< div(r) below this flags a surface particle
     bool scan = true;                         ///< Marrone et al. (2010) umbrella scan after the div(r) test
-    double surface_offset = 0.5;  ///< depth of a surface particle's centre below the free surface, in dx
+    double surface_offset = 0.5;              ///< depth of a surface particle's centre below the free surface, in dx
   } free_surface;
 
   struct PressureSolver {

@@ -29,8 +29,8 @@ inline constexpr double scan_candidate_eigenvalue = 0.75;
 
 template <int Dim>
 struct FreeSurfaceFields {
-  std::vector<double> div_r;     ///< divergence of position, per owned particle (walls: Dim)
-  std::vector<Vec<Dim>> normal;  ///< outward unit normal (zero where undefined)
+  std::vector<double> div_r;       ///< divergence of position, per owned particle (walls: Dim)
+  std::vector<Vec<Dim>> normal;    ///< outward unit normal (zero where undefined)
   std::vector<double> kernel_sum;  ///< C_i = sum_j V_j W_ij over fluid and walls, self included
   /// whether a surface particle lies in the support (the support is cut by the surface)
   std::vector<std::uint8_t> near_surface;

@@ -53,7 +53,7 @@ def check_schema(directory):
         if not os.path.exists(os.path.join(directory, name)):
             fail(f"{name} missing in {directory}")
     header = ",".join(isph_io.log(directory))
-    if header != "step,time,dt,ksp_iterations,ksp_residual,n_fluid,n_surface,step_seconds":
+    if header != "step,time,dt,ksp_iterations,ksp_residual,n_fluid,n_surface,step_seconds,n_collisions,n_wall_contacts":
         fail(f"log.csv header is '{header}'")
     summary = isph_io.summary(directory)
     for key in ("case", "scheme", "n_particles", "steps", "sim_time", "wall_seconds", "ksp_iterations",
