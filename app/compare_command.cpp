@@ -40,16 +40,20 @@ int run_compare(const CommandLine& cl) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
 
-  RunOptions options;
-  options.print_config = false;
-  options.out_dir = root + "/isph";
-  if (rank == 0) std::cout << "# compare: ISPH run into " << options.out_dir << std::endl;
+  RunOptions isph_options, wcsph_options;
+  isph_options.print_config = wcsph_options.print_config = false;
+  isph_options.out_dir = root + "/isph";
+  wcsph_options.out_dir = root + "/wcsph";
   Case c = isph_case;
   c.scheme = "isph";
-  run_simulation(c, options);
-  options.out_dir = root + "/wcsph";
-  if (rank == 0) std::cout << "# compare: WCSPH run into " << options.out_dir << std::endl;
-  run_simulation(wcsph_case, options);
+  // Both runs are checked before either starts: a refused comparison leaves both directories as they were, and a
+  // WCSPH refusal does not come after a finished ISPH run whose earlier results it replaced.
+  check_simulation(c, isph_options);
+  check_simulation(wcsph_case, wcsph_options);
+  if (rank == 0) std::cout << "# compare: ISPH run into " << isph_options.out_dir << std::endl;
+  run_simulation(c, isph_options);
+  if (rank == 0) std::cout << "# compare: WCSPH run into " << wcsph_options.out_dir << std::endl;
+  run_simulation(wcsph_case, wcsph_options);
 
   if (rank != 0) return exit_ok;
   // Metrics and plots are made by the same script for both runs, so that a user can also compare any two runs.

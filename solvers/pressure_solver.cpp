@@ -1,16 +1,130 @@
 #include "solvers/pressure_solver.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <iterator>
+#include <sstream>
 
+#include "case/case_keys.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace isph {
 
 std::string converged_reason_name(KSPConvergedReason reason) { return KSPConvergedReasons[reason]; }
 
+namespace {
+
+/// While alive, PETSc errors are recorded instead of printed: PETSc's own trace is some forty lines per error,
+/// while what a user needs from an option error is its one-line message (the first, PETSC_ERROR_INITIAL, one).
+class QuietPetscErrors {
+ public:
+  QuietPetscErrors() { pushed_ = PetscPushErrorHandler(&QuietPetscErrors::record, this) == 0; }
+  ~QuietPetscErrors() {
+    if (pushed_) (void)PetscPopErrorHandler();
+  }
+  QuietPetscErrors(const QuietPetscErrors&) = delete;
+  QuietPetscErrors& operator=(const QuietPetscErrors&) = delete;
+  const std::string& message() const { return message_; }
+
+ private:
+  static PetscErrorCode record(MPI_Comm, int, const char*, const char*, PetscErrorCode code, PetscErrorType type,
+                               const char* text, void* self) {
+    auto* quiet = static_cast<QuietPetscErrors*>(self);
+    if (type == PETSC_ERROR_INITIAL && quiet->message_.empty()) {
+      const char* generic = nullptr;
+      (void)PetscErrorMessage(code, &generic, nullptr);
+      quiet->message_ = text && *text ? text : (generic ? generic : "unknown error");
+    }
+    return code;
+  }
+  std::string message_;
+  bool pushed_ = false;
+};
+
+/// The -ppe_ options on the command line (PETSc's options database), as "-name value" pairs.
+std::vector<std::pair<std::string, std::string>> ppe_options() {
+  std::vector<std::pair<std::string, std::string>> found;
+  char* all = nullptr;
+  if (PetscOptionsGetAll(nullptr, &all) || !all) return found;
+  std::istringstream words(all);
+  (void)PetscFree(all);
+  std::vector<std::string> tokens{std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+  for (std::size_t k = 0; k < tokens.size(); ++k) {
+    if (tokens[k].rfind("-ppe_", 0) != 0) continue;
+    const bool has_value =
+        k + 1 < tokens.size() && (tokens[k + 1][0] != '-' || std::isdigit(tokens[k + 1][1]) || tokens[k + 1][1] == '.');
+    found.emplace_back(tokens[k], has_value ? tokens[k + 1] : "");
+  }
+  return found;
+}
+
+/// A PETSc option error as a command-line error: the option, and PETSc's own message kept short. PETSc's message
+/// names the value, not the option (e.g. "Input string abc has no numeric value"), so the option is the one whose
+/// value the message mentions, or else one given without a value.
+[[noreturn]] void refuse_options(const std::string& petsc_message) {
+  std::string culprit;
+  for (const auto& [name, value] : ppe_options())
+    if (!value.empty() && petsc_message.find(value) != std::string::npos) culprit = name + " " + value;
+  if (culprit.empty())
+    for (const auto& [name, value] : ppe_options())
+      if (value.empty() && culprit.empty()) culprit = name + " (given without a value)";
+  throw InputError("PETSc option " + (culprit.empty() ? std::string("error") : shown(culprit, 80)) +
+                   ": PETSc says: " + shown(petsc_message, 160) + " (docs/usage.md lists the -ppe_ options)");
+}
+
+/// A value PETSc accepts but that would make every solve fail or run away: refused like an out-of-range case key,
+/// with the range of the case key it overrides.
+void check_tolerances(KSP ksp) {
+  PetscReal rtol = 0.0, atol = 0.0, dtol = 0.0;
+  PetscInt max_it = 0;
+  ISPH_PETSC(KSPGetTolerances(ksp, &rtol, &atol, &dtol, &max_it));
+  const auto range = [](const char* key) { return declared_range(std::string("pressure_solver.") + key); };
+  const auto refuse = [](const std::string& option, double value, const std::string& expected) {
+    std::ostringstream v;
+    v << value;
+    throw InputError("PETSc option " + option + " " + v.str() + ": expected " + expected);
+  };
+  const auto [rtol_lo, rtol_hi] = range("rtol");
+  if (!(rtol >= rtol_lo && rtol <= rtol_hi)) {
+    std::ostringstream r;
+    r << "a value in [" << rtol_lo << ", " << rtol_hi << "], the range of pressure_solver.rtol";
+    refuse("-ppe_ksp_rtol", rtol, r.str());
+  }
+  if (!(atol >= 0.0)) refuse("-ppe_ksp_atol", atol, "a value >= 0, as pressure_solver.atol");
+  // The run stops at the first diverged solve; a divergence tolerance below 1 would call a solve diverged as soon
+  // as its residual is not below the initial one.
+  if (!(dtol >= 1.0)) refuse("-ppe_ksp_divtol", dtol, "a value >= 1 (the residual growth that counts as divergence)");
+  const auto [it_lo, it_hi] = range("max_iterations");
+  if (!(max_it >= it_lo && max_it <= it_hi)) {
+    std::ostringstream r;
+    r << "an integer in [" << it_lo << ", " << it_hi << "], the range of pressure_solver.max_iterations";
+    refuse("-ppe_ksp_max_it", static_cast<double>(max_it), r.str());
+  }
+}
+
+}  // namespace
+
 PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& options)
     : comm_(comm), reuse_steps_(options.reuse_preconditioner) {
   ISPH_PETSC(KSPCreate(comm_, &ksp_));
+  // Every option is applied and the KSP set up on a small matrix now, while the run can still be refused without
+  // having touched its output directory: a bad option is a bad command line (exit status 2).
+  std::string error;
+  {
+    QuietPetscErrors quiet;
+    try {
+      configure(options);
+      set_up_on_small_system();
+    } catch (const PetscFailure&) {
+      error = quiet.message().empty() ? "unknown error" : quiet.message();
+    }
+  }
+  if (!error.empty()) refuse_options(error);
+  check_tolerances(ksp_);
+}
+
+void PressureSolver::configure(const Case::PressureSolver& options) {
   ISPH_PETSC(KSPSetOptionsPrefix(ksp_, "ppe_"));
   // The assembled matrix is symmetric positive definite: CG is the Krylov method that fits it.
   ISPH_PETSC(KSPSetType(ksp_, KSPCG));
@@ -50,8 +164,41 @@ PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& option
   PetscBool set = PETSC_FALSE;
   ISPH_PETSC(PetscOptionsGetString(nullptr, "ppe_", "-assembly", assembly, sizeof assembly, &set));
   const std::string a(assembly);
-  if (a != "rows" && a != "coo") throw InputError("-ppe_assembly: expected 'rows' or 'coo', got '" + a + "'");
+  if (a != "rows" && a != "coo") throw InputError("PETSc option -ppe_assembly " + shown(a) + ": expected rows or coo");
   use_coo_ = a == "coo";
+}
+
+void PressureSolver::set_up_on_small_system() {
+  // Some options are only acted on when the preconditioner is built (a factorisation package, a field split,
+  // hypre's own parameter checks): build it once for the 1D Laplacian on a few rows, then drop it again. KSPReset
+  // keeps the type and the options; it drops what KSPSetFromOptions attached, so that is applied again (as after a
+  // change of size, resize_vectors()).
+  const PetscInt n = 8;
+  ::Mat a = nullptr;
+  ISPH_PETSC(MatCreate(comm_, &a));
+  PetscMPIInt rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  const PetscInt local = rank == 0 ? n : 0;
+  ISPH_PETSC(MatSetSizes(a, local, local, n, n));
+  ISPH_PETSC(MatSetType(a, MATAIJ));
+  ISPH_PETSC(MatSetUp(a));
+  for (PetscInt r = 0; r < local; ++r) {
+    const PetscInt cols[3] = {r - 1, r, r + 1};
+    const PetscScalar vals[3] = {-1.0, 2.0, -1.0};
+    for (int k = 0; k < 3; ++k)
+      if (cols[k] >= 0 && cols[k] < n) ISPH_PETSC(MatSetValue(a, r, cols[k], vals[k], INSERT_VALUES));
+  }
+  ISPH_PETSC(MatAssemblyBegin(a, MAT_FINAL_ASSEMBLY));
+  ISPH_PETSC(MatAssemblyEnd(a, MAT_FINAL_ASSEMBLY));
+  ISPH_PETSC(MatSetOption(a, MAT_SYMMETRIC, PETSC_TRUE));
+  struct Destroy {
+    ::Mat& m;
+    ~Destroy() { (void)MatDestroy(&m); }
+  } destroy{a};
+  ISPH_PETSC(KSPSetOperators(ksp_, a, a));
+  ISPH_PETSC(KSPSetUp(ksp_));
+  ISPH_PETSC(KSPReset(ksp_));
+  ISPH_PETSC(KSPSetFromOptions(ksp_));
 }
 
 PressureSolver::~PressureSolver() {

@@ -43,6 +43,9 @@ std::string converged_reason_name(KSPConvergedReason reason);
 
 class PressureSolver {
  public:
+  /// Applies the case's settings and then the -ppe_ options, and sets the KSP up once on a small system, so that
+  /// every option PETSc rejects, and every tolerance outside the range of the case key it overrides
+  /// (-ppe_ksp_rtol -1), is refused here with an InputError naming the option: before a run touches its output.
   PressureSolver(MPI_Comm comm, const Case::PressureSolver& options);
   ~PressureSolver();
   PressureSolver(const PressureSolver&) = delete;
@@ -59,6 +62,8 @@ class PressureSolver {
   std::string description() const;
 
  private:
+  void configure(const Case::PressureSolver& options);
+  void set_up_on_small_system();
   void build_matrix(const PpeSystem& sys);
   void build_matrix_coo(const PpeSystem& sys);
   /// Symmetry flag and null space, after either assembly.

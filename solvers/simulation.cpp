@@ -23,6 +23,7 @@
 #include "io/run_state.hpp"
 #include "isph/version.hpp"
 #include "solvers/isph_scheme.hpp"
+#include "solvers/pressure_solver.hpp"
 #include "solvers/time_step.hpp"
 #include "solvers/wcsph_scheme.hpp"
 #include "system/particle_checks.hpp"
@@ -63,8 +64,12 @@ class Simulation {
         neighbours_stage_(log_.add("neighbours", "isphNeighbours")),
         scheme_(make_scheme<Dim>(c, system_, log_)),
         output_stage_(log_.add("output", "isphOutput")) {
+    // The WCSPH scheme has no pressure solver, but a -ppe_ option given to it is checked all the same: a bad option
+    // is refused whichever scheme the case chose (docs/usage.md), and `isph compare` hands the same options to both.
+    if (c.scheme == "wcsph") PressureSolver check(system_.comm.comm(), c.pressure_solver);
     const bool restart = !options.restart.empty();
     if (restart) restore(options.restart);
+    if (options.check_only) return;
     // Everything that can be refused has been read and checked by now: only now is the directory touched.
     prepare_output_directory(dir_, !restart, system_.comm);
     if (!restart) scheme_->start();
@@ -255,6 +260,15 @@ class Simulation {
 };
 
 }  // namespace
+
+void check_simulation(const Case& c, RunOptions options) {
+  options.check_only = true;
+  if (c.dimension == 2) {
+    Simulation<2>(c, options);
+  } else {
+    Simulation<3>(c, options);
+  }
+}
 
 void run_simulation(const Case& c, const RunOptions& options) {
   if (c.dimension == 2) {

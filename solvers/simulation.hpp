@@ -16,7 +16,13 @@ struct RunOptions {
   std::string restart;  ///< restart from this frame file, or from the newest complete frame in this directory
   bool print_config = true;
   bool progress = true;
+  bool check_only = false;  ///< build and check everything, touch no file (check_simulation)
 };
+
+/// Everything run_simulation() refuses before it touches the output directory (the case's particles and memory,
+/// the scheme and its PETSc options, a restart frame), without touching it: `isph compare` checks both of its runs
+/// this way before the first one starts. Throws as run_simulation() does.
+void check_simulation(const Case& c, RunOptions options);
 
 /// Run a case to its end time. Throws InputError, RunError or IoError (see core/error.hpp).
 void run_simulation(const Case& c, const RunOptions& options);

@@ -1,6 +1,7 @@
 #pragma once
 // A fully resolved case: every key of the case-file schema (docs/case-files.md) with its value or default.
 // Produced by read_case(), printed at start and saved as out/<name>/config.yaml by case_to_yaml().
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -122,6 +123,7 @@ struct Case {
   struct Domain {
     std::vector<double> min, max;  ///< particles must stay inside; default: geometry bounds plus a margin
     bool given = false;
+    std::string at;                ///< "file:line" of domain.min, for messages
     std::string outside = "stop";  ///< a fluid particle leaving the domain: stop the run, or delete it and go on
   } domain;
 
@@ -143,6 +145,12 @@ struct Override {
   std::string path;
   std::string value;
 };
+
+/// Size limit of a case file (docs/usage.md, "Limits"). The largest case in cases/ is 3 KB, and a case with ten
+/// thousand probes about 0.5 MB; yaml-cpp holds about 100 bytes per byte of flow-style list (tools measured: a 1 MiB
+/// file of numbers parses in about 0.3 s into about 100 MB), so 1 MiB keeps the worst case file under a second and a
+/// few hundred megabytes.
+constexpr std::size_t case_file_limit = std::size_t{1} << 20;
 
 /// Read and validate a case file, applying overrides first. Throws InputError naming file:line, key and value.
 Case read_case(const std::string& path, const std::vector<Override>& overrides = {});

@@ -26,7 +26,7 @@ struct Allowed {
   Kind kind = Kind::any;
   double lo = 0.0, hi = 0.0;
   bool required = false;
-  std::string note;  ///< what the boundary value means, for the message (e.g. "0 means no cap")
+  std::string note;   ///< what the boundary value means, for the message (e.g. "0 means no cap")
   std::string shown;  ///< the docs' text for a range whose bound depends on another key ("[0, `dimension`]")
 
   static Allowed positive() { return make(Kind::positive); }
@@ -140,14 +140,13 @@ void declare_keys(V& v, Case& c) {
             "Threshold on div(r) for stage 1. The defaults are the values Lee et al. (2008) propose.",
             "`1.5` (2D), `2.4` (3D)"},
            c.free_surface.threshold, threshold_range(c.dimension));
-  v.boolean({"free_surface", "scan",
-             "Whether to run the umbrella scan of Marrone et al. (2010) after the div(r) test."},
-            c.free_surface.scan);
+  v.boolean(
+      {"free_surface", "scan", "Whether to run the umbrella scan of Marrone et al. (2010) after the div(r) test."},
+      c.free_surface.scan);
 
   v.number({"pressure_solver", "rtol", "Relative tolerance of the KSP (PETSc `rtol`)."}, c.pressure_solver.rtol,
            Allowed::range(1e-15, 0.1));
-  v.number({"pressure_solver", "atol",
-            "Absolute tolerance of the KSP (PETSc `atol`). The default makes it inactive."},
+  v.number({"pressure_solver", "atol", "Absolute tolerance of the KSP (PETSc `atol`). The default makes it inactive."},
            c.pressure_solver.atol, Allowed::non_negative());
   v.integer({"pressure_solver", "max_iterations", "Maximum number of KSP iterations (PETSc `max_it`)."},
             c.pressure_solver.max_iterations, 1, 1000000);
@@ -176,9 +175,9 @@ void declare_keys(V& v, Case& c) {
              "Whether to include the laminar viscous term with `fluid.viscosity`. The viscous time-step limit "
              "applies either way."},
             c.wcsph.laminar_viscosity);
-  v.boolean({"wcsph", "density_diffusion",
-             "Whether to add the delta-SPH density diffusion term to the continuity equation."},
-            c.wcsph.density_diffusion);
+  v.boolean(
+      {"wcsph", "density_diffusion", "Whether to add the delta-SPH density diffusion term to the continuity equation."},
+      c.wcsph.density_diffusion);
   v.number({"wcsph", "density_diffusion_coefficient", "delta of delta-SPH."}, c.wcsph.density_diffusion_coefficient,
            Allowed::range(0.0, 1.0));
   v.number({"wcsph", "acoustic_cfl", "C_c in dt <= C_c h / (c0 + max\\|u\\|)."}, c.wcsph.acoustic_cfl,
@@ -194,12 +193,10 @@ void declare_keys(V& v, Case& c) {
            Allowed::range(0.0, 1.0));
 
   v.boolean({"shifting", "enabled", "Whether to shift particles (ISPH only)."}, c.shifting.enabled);
-  v.number({"shifting", "coefficient", "A in D = A h \\|u\\| dt."}, c.shifting.coefficient,
-           Allowed::range(0.0, 100.0));
+  v.number({"shifting", "coefficient", "A in D = A h \\|u\\| dt."}, c.shifting.coefficient, Allowed::range(0.0, 100.0));
   v.number({"shifting", "max_shift", "Cap on the shift of one particle in one step, in units of dx."},
            c.shifting.max_shift, Allowed::range(0.0, 0.5));
-  v.number({"shifting", "tensile_correction",
-            "R of Lind et al.'s tensile-instability term. 0 disables the term."},
+  v.number({"shifting", "tensile_correction", "R of Lind et al.'s tensile-instability term. 0 disables the term."},
            c.shifting.tensile_correction, Allowed::range(0.0, 1.0));
 
   v.integer({"neighbours", "reorder_interval",
@@ -241,7 +238,8 @@ class Reader {
         if (!(v > 0.0)) r.fail(k.name, "value " + shown + " must be positive");
         break;
       case Allowed::Kind::non_negative:
-        if (v < 0.0) r.fail(k.name, "value " + shown + " must not be negative" + (a.note.empty() ? "" : " (" + a.note + ")"));
+        if (v < 0.0)
+          r.fail(k.name, "value " + shown + " must not be negative" + (a.note.empty() ? "" : " (" + a.note + ")"));
         break;
       case Allowed::Kind::range:
         if (!(v >= a.lo && v <= a.hi))
@@ -313,8 +311,8 @@ class Documenter {
     add(k, "number", a.required ? "**required**" : "`" + format_number(value) + "`", allowed_text(a), other);
   }
   void integer(const Key& k, int& value, std::int64_t lo, std::int64_t hi) {
-    const std::string range = hi == int_max ? ">= " + std::to_string(lo)
-                                            : "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    const std::string range =
+        hi == int_max ? ">= " + std::to_string(lo) : "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     add(k, "integer", "`" + std::to_string(value) + "`", range, std::to_string(value == hi ? lo : value + 1));
   }
   void boolean(const Key& k, bool& value) {
@@ -366,6 +364,28 @@ class ValueOf {
   const std::string& path_;
 };
 
+/// Finds one key's range.
+class RangeOf {
+ public:
+  explicit RangeOf(const std::string& path) : path_(path) {}
+  void number(const Key& k, double&, const Allowed& a) {
+    if (full_key(k) == path_ && a.kind == Allowed::Kind::range) found = true, lo = a.lo, hi = a.hi;
+  }
+  void integer(const Key& k, int&, std::int64_t l, std::int64_t h) {
+    if (full_key(k) == path_) found = true, lo = static_cast<double>(l), hi = static_cast<double>(h);
+  }
+  void boolean(const Key&, bool&) {}
+  void choice(const Key&, std::string&, const std::vector<std::string>&) {}
+  template <class T>
+  void fallback(T&, T) {}
+
+  bool found = false;
+  double lo = 0.0, hi = 0.0;
+
+ private:
+  const std::string& path_;
+};
+
 }  // namespace
 
 void read_declared_keys(YamlMapReader& root, Case& c, std::map<std::string, YamlMapReader>& sections) {
@@ -384,6 +404,14 @@ std::vector<DeclaredKey> declared_keys() {
   Case defaults;
   declare_keys(documenter, defaults);
   return documenter.keys;
+}
+
+std::pair<double, double> declared_range(const std::string& path) {
+  RangeOf range(path);
+  Case defaults;
+  declare_keys(range, defaults);
+  ISPH_VERIFY(range.found, "'" << path << "' is not a declared key with a range");
+  return {range.lo, range.hi};
 }
 
 std::string declared_key_value(const Case& c, const std::string& path) {

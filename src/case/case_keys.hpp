@@ -17,6 +17,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "case/case.hpp"
@@ -46,6 +47,10 @@ void write_declared_keys(const std::string& section, const Case& c, YAML::Emitte
 
 /// Every declared key, in declaration order, for the documentation and the round-trip test.
 std::vector<DeclaredKey> declared_keys();
+
+/// The accepted range [lo, hi] of a declared number (a range) or integer key, full path "section.name": for checks
+/// of values that override the key from elsewhere (-ppe_ksp_rtol overrides pressure_solver.rtol).
+std::pair<double, double> declared_range(const std::string& path);
 
 /// The value of a declared key (full path "section.name") in `c`, as YAML text (for the round-trip test).
 std::string declared_key_value(const Case& c, const std::string& path);

@@ -2,16 +2,18 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 
 #include "case/case.hpp"
 #include "case/case_keys.hpp"
+#include "case/yaml_guard.hpp"
 #include "case/yaml_reader.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace isph {
 
@@ -25,6 +27,21 @@ std::string format(double v) {
 
 void require_positive(YamlMapReader& r, const std::string& key, double v) {
   if (!(v > 0.0)) r.fail(key, "value " + format(v) + " must be positive");
+}
+
+/// A name from the plain character set (core/text.hpp): names become CSV column headers and directory names, where
+/// a comma, a quote, a newline or a control character would break the file or the path.
+std::string read_plain_name(YamlMapReader& r, const std::string& key, bool required, const std::string& fallback) {
+  const std::string name = required ? r.require_string(key) : r.get_string(key, fallback);
+  if (!is_plain_name(name)) r.fail(key, "'" + shown(name) + "' is not a plain name (" + plain_name_rule() + ")");
+  return name;
+}
+
+/// A probe's or gauge's name: a column of probes.csv or gauges.csv after the column `time`.
+std::string read_column_name(YamlMapReader& r) {
+  const std::string name = read_plain_name(r, "name", true, "");
+  if (name == "time") r.fail("name", "'time' is the name of the first CSV column; choose another");
+  return name;
 }
 
 // Prescribed motion of a wall block (src/motion/prescribed_motion.hpp); a non-zero `velocity` without `motion` is
@@ -142,7 +159,7 @@ void read_geometry(YamlMapReader& root, Case& c) {
         block.map("surface_wave").finish();
       }
     } else {
-      g.group = block.get_string("group", type + std::to_string(index));
+      g.group = read_plain_name(block, "group", false, type + std::to_string(index));
       g.wall_velocity = block.get_vector("velocity", c.dimension, std::vector<double>(c.dimension, 0.0));
       read_motion(block, c, g);
     }
@@ -161,15 +178,12 @@ void read_geometry(YamlMapReader& root, Case& c) {
 }
 
 void read_gauges(YamlMapReader& root, Case& c) {
+  std::set<std::string> names;  // a set: checking every pair would cost O(n^2) for n gauges
   for (auto& g : root.list_of_maps("gauges")) {
     Gauge gauge;
     gauge.line = g.line();
-    gauge.name = g.require_string("name");
-    if (gauge.name.empty() || gauge.name.find_first_of(",\" \t") != std::string::npos)
-      g.fail("name", "'" + gauge.name + "' must be non-empty without commas, quotes or blanks (a CSV column)");
-    if (gauge.name == "time") g.fail("name", "'time' is the name of the first CSV column; choose another");
-    for (const auto& other : c.gauges)
-      if (other.name == gauge.name) g.fail("name", "'" + gauge.name + "' is used by two gauges");
+    gauge.name = read_column_name(g);
+    if (!names.insert(gauge.name).second) g.fail("name", "'" + gauge.name + "' is used by two gauges");
     gauge.x = g.require_double("x");
     if (c.dimension == 3) gauge.y = g.require_double("y");
     gauge.group = g.get_string("group", "");
@@ -179,15 +193,12 @@ void read_gauges(YamlMapReader& root, Case& c) {
 }
 
 void read_probes(YamlMapReader& root, Case& c) {
+  std::set<std::string> names;  // a set: checking every pair would cost O(n^2) for n probes
   for (auto& p : root.list_of_maps("probes")) {
     Probe probe;
     probe.line = p.line();
-    probe.name = p.require_string("name");
-    if (probe.name.empty() || probe.name.find_first_of(",\" \t") != std::string::npos)
-      p.fail("name", "'" + probe.name + "' must be non-empty without commas, quotes or blanks (a CSV column)");
-    if (probe.name == "time") p.fail("name", "'time' is the name of the first CSV column; choose another");
-    for (const auto& other : c.probes)
-      if (other.name == probe.name) p.fail("name", "'" + probe.name + "' is used by two probes");
+    probe.name = read_column_name(p);
+    if (!names.insert(probe.name).second) p.fail("name", "'" + probe.name + "' is used by two probes");
     probe.position = p.require_vector("position", c.dimension);
     probe.group = p.get_string("group", "");
     p.finish();
@@ -206,9 +217,8 @@ Case read_root(YAML::Node root_node, std::shared_ptr<YamlSource> source) {
   YamlMapReader root(root_node, "", source);
   Case c;
   c.source = source->file;
-  c.name = root.require_string("name");
-  if (c.name.empty() || c.name.find_first_of("/\\ \t") != std::string::npos || c.name == "." || c.name == "..")
-    root.fail("name", "'" + c.name + "' must be a plain directory name (no slashes or blanks)");
+  // The name is the default output directory, out/<name>.
+  c.name = read_plain_name(root, "name", true, "");
   c.dimension = static_cast<int>(root.get_int("dimension", c.dimension, 2, 3));
   const int dim = c.dimension;
   c.scheme = root.get_choice("scheme", c.scheme, {"isph", "wcsph"});
@@ -228,6 +238,7 @@ Case read_root(YAML::Node root_node, std::shared_ptr<YamlSource> source) {
     YamlMapReader& dm = sections.at("domain");
     c.domain.given = dm.has("min") || dm.has("max");
     if (c.domain.given) {
+      c.domain.at = dm.where("min");
       c.domain.min = dm.require_vector("min", dim);
       c.domain.max = dm.require_vector("max", dim);
       for (int d = 0; d < dim; ++d)
@@ -247,24 +258,12 @@ Case read_root(YAML::Node root_node, std::shared_ptr<YamlSource> source) {
   return c;
 }
 
-YAML::Node parse_yaml(const std::string& text, const std::string& source) {
-  if (text.find('\0') != std::string::npos)
-    throw InputError(source + ": the case file contains NUL bytes: it is binary, not YAML text");
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ": malformed YAML: " + e.msg);
-  }
-}
-
 }  // namespace
 
 Case read_case_text(const std::string& text, const std::string& source, const std::vector<Override>& overrides) {
   auto src = std::make_shared<YamlSource>();
   src->file = source;
-  YAML::Node root = parse_yaml(text, source);
+  YAML::Node root = load_guarded_yaml(text, source, "the case file");
   if (!overrides.empty() && (!root.IsDefined() || root.IsNull())) root = YAML::Node(YAML::NodeType::Map);
   for (const auto& o : overrides) {
     if (root.IsMap()) apply_override(root, o.path, o.value);
@@ -278,12 +277,7 @@ Case read_case_text(const std::string& text, const std::string& source, const st
 }
 
 Case read_case(const std::string& path, const std::vector<Override>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the case file (does it exist and is it readable?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": error while reading the case file");
-  return read_case_text(text.str(), path, overrides);
+  return read_case_text(read_limited_file(path, case_file_limit, "case file"), path, overrides);
 }
 
 }  // namespace isph

@@ -1,13 +1,12 @@
 #include "case/yaml_reader.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <map>
 #include <sstream>
 
+#include "case/yaml_guard.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace isph {
 
@@ -16,7 +15,7 @@ namespace {
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+      return "'" + shown(node.Scalar()) + "'";
     case YAML::NodeType::Sequence:
       return "a list";
     case YAML::NodeType::Map:
@@ -26,12 +25,6 @@ std::string describe(const YAML::Node& node) {
     default:
       return "nothing";
   }
-}
-
-// Decimal notation only: strtod would also accept hexadecimal (0x10) and "inf"/"nan".
-bool is_number_like(const std::string& s) {
-  if (s.empty() || s.find_first_of("xXpP") != std::string::npos) return false;
-  return std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '+' || s[0] == '.';
 }
 
 }  // namespace
@@ -47,7 +40,7 @@ std::string YamlMapReader::where(const std::string& key) const {
   const std::string full = key_path(key);
   // A value from the command line has no line; name the override instead.
   for (const auto& o : source_->overridden)
-    if (full == o || full.rfind(o + ".", 0) == 0) return "--set " + o;
+    if (full == o || full.rfind(o + ".", 0) == 0) return "--set " + shown(o, 80);
   const YAML::Node& n = node_;
   int l = -1;
   if (n.IsMap()) {
@@ -59,7 +52,7 @@ std::string YamlMapReader::where(const std::string& key) const {
 }
 
 void YamlMapReader::fail(const std::string& key, const std::string& message) const {
-  throw InputError(where(key) + ": key '" + key_path(key) + "': " + message);
+  throw InputError(where(key) + ": key '" + shown(key_path(key), 80) + "': " + message);
 }
 
 YAML::Node YamlMapReader::child(const std::string& key) const {
@@ -81,11 +74,12 @@ std::string YamlMapReader::scalar(const std::string& key, const YAML::Node& node
 
 double YamlMapReader::to_double(const std::string& key, const YAML::Node& node) const {
   const std::string s = scalar(key, node);
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !is_number_like(s)) fail(key, "value '" + s + "' is not a number");
-  if (errno == ERANGE || !std::isfinite(v)) fail(key, "value '" + s + "' is out of the range of a double");
+  double v = 0.0;
+  bool out_of_range = false;
+  if (!parse_decimal(s, v, &out_of_range)) {
+    if (out_of_range) fail(key, "value '" + shown(s) + "' is out of the range of a double");
+    fail(key, "value '" + shown(s) + "' is not a number (decimal notation, e.g. 0.01 or 1e-3)");
+  }
   return v;
 }
 
@@ -106,11 +100,11 @@ std::int64_t YamlMapReader::get_int(const std::string& key, std::int64_t fallbac
   if (!n.IsDefined() || n.IsNull()) return fallback;
   const std::string s = scalar(key, n);
   const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  errno = 0;
-  char* end = nullptr;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || end != s.c_str() + s.size()) fail(key, "value '" + s + "' is not an integer");
-  if (errno == ERANGE || v < lo || v > hi) fail(key, "value " + s + " is outside the accepted range " + range);
+  std::int64_t v = 0;
+  bool out_of_range = false;
+  if (!parse_int64(s, v, &out_of_range) && !out_of_range)
+    fail(key, "value '" + shown(s) + "' is not an integer (expected one in " + range + ")");
+  if (out_of_range || v < lo || v > hi) fail(key, "value " + shown(s) + " is outside the accepted range " + range);
   return v;
 }
 
@@ -121,7 +115,7 @@ bool YamlMapReader::get_bool(const std::string& key, bool fallback) {
   static const std::map<std::string, bool> words = {{"true", true}, {"false", false}, {"yes", true},  {"no", false},
                                                     {"on", true},   {"off", false},   {"True", true}, {"False", false}};
   const auto it = words.find(s);
-  if (it == words.end()) fail(key, "value '" + s + "' is not a boolean (expected true or false)");
+  if (it == words.end()) fail(key, "value '" + shown(s) + "' is not a boolean (expected true or false)");
   return it->second;
 }
 
@@ -143,7 +137,7 @@ std::string YamlMapReader::get_choice(const std::string& key, const std::string&
   if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-    fail(key, "value '" + s + "' is not one of: " + list);
+    fail(key, "value '" + shown(s) + "' is not one of: " + list);
   }
   return s;
 }
@@ -151,7 +145,7 @@ std::string YamlMapReader::get_choice(const std::string& key, const std::string&
 std::vector<double> YamlMapReader::get_vector(const std::string& key, int n, const std::vector<double>& fallback) {
   const YAML::Node node = child(key);
   if (!node.IsDefined() || node.IsNull()) return fallback;
-  if (!node.IsSequence() || static_cast<int>(node.size()) != n)
+  if (!node.IsSequence() || node.size() != static_cast<std::size_t>(n))
     fail(key, "got " + describe(node) + (node.IsSequence() ? " of " + std::to_string(node.size()) : "") +
                   ", expected a list of " + std::to_string(n) + " numbers");
   std::vector<double> v;
@@ -170,7 +164,7 @@ std::vector<double> YamlMapReader::require_vector(const std::string& key, int n)
 std::vector<int> YamlMapReader::get_bool_vector(const std::string& key, int n, const std::vector<int>& fallback) {
   const YAML::Node node = child(key);
   if (!node.IsDefined() || node.IsNull()) return fallback;
-  if (!node.IsSequence() || static_cast<int>(node.size()) != n)
+  if (!node.IsSequence() || node.size() != static_cast<std::size_t>(n))
     fail(key, "got " + describe(node) + ", expected a list of " + std::to_string(n) + " booleans");
   std::vector<int> v;
   for (const auto& item : node) {
@@ -180,7 +174,7 @@ std::vector<int> YamlMapReader::get_bool_vector(const std::string& key, int n, c
     } else if (s == "false" || s == "no" || s == "off" || s == "False") {
       v.push_back(0);
     } else {
-      fail(key, "value '" + s + "' is not a boolean (expected true or false)");
+      fail(key, "value '" + shown(s) + "' is not a boolean (expected true or false)");
     }
   }
   return v;
@@ -201,8 +195,8 @@ std::vector<YamlMapReader> YamlMapReader::list_of_maps(const std::string& key) {
     const std::string item_path = key_path(key) + "." + std::to_string(i);
     if (!n[i].IsMap()) {
       const int l = n[i].Mark().line;
-      throw InputError(source_->file + (l >= 0 ? ":" + std::to_string(l + 1) : "") + ": key '" + item_path + "': got " +
-                       describe(n[i]) + ", expected a mapping");
+      throw InputError(source_->file + (l >= 0 ? ":" + std::to_string(l + 1) : "") + ": key '" + shown(item_path, 80) +
+                       "': got " + describe(n[i]) + ", expected a mapping");
     }
     items.emplace_back(n[i], item_path, source_);
   }
@@ -218,30 +212,27 @@ void YamlMapReader::finish() const {
     const std::string at = source_->file + (l >= 0 ? ":" + std::to_string(l + 1) : "");
     if (!it->first.IsScalar()) throw InputError(at + ": a key in '" + path_ + "' is not a plain name");
     const std::string key = it->first.Scalar();
-    if (!seen.insert(key).second) throw InputError(at + ": key '" + key_path(key) + "' is given twice");
+    if (!seen.insert(key).second) throw InputError(at + ": key '" + shown(key_path(key), 80) + "' is given twice");
     if (!used_.count(key)) {
       std::string known;
       for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
-      throw InputError(where(key) + ": unknown key '" + key_path(key) + "'" +
+      throw InputError(where(key) + ": unknown key '" + shown(key_path(key), 80) + "'" +
                        (known.empty() ? "" : " (known keys here: " + known + ")"));
     }
   }
 }
 
 void apply_override(YAML::Node& root, const std::string& path, const std::string& value) {
+  const std::string at = "--set " + shown(path, 80);
   if (path.empty()) throw InputError("--set needs key.path=value, got an empty key");
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) {
-    if (part.empty()) throw InputError("--set " + path + ": empty component in key path");
+    if (part.empty()) throw InputError(at + ": empty component in key path");
     parts.push_back(part);
   }
-  YAML::Node parsed;
-  try {
-    parsed = YAML::Load(value);
-  } catch (const YAML::Exception& e) {
-    throw InputError("--set " + path + "=" + value + ": value is not valid YAML (" + e.msg + ")");
-  }
+  // The value is YAML with the same guards as a case file; its key decides whether it may be a long list.
+  const YAML::Node parsed = load_guarded_yaml(value, at, "the value", parts.back());
   YAML::Node cur = root;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const std::string& part = parts[k];
@@ -249,14 +240,15 @@ void apply_override(YAML::Node& root, const std::string& path, const std::string
     const bool index = !part.empty() && std::all_of(part.begin(), part.end(), ::isdigit);
     YAML::Node next;
     if (cur.IsSequence() && index) {
-      const std::size_t i = std::stoul(part);
-      if (i >= cur.size())
-        throw InputError("--set " + path + ": index " + part + " is past the end of a list of " +
-                         std::to_string(cur.size()));
-      next = cur[i];
+      // Read exactly, as 64 bits: an index too large for that is past the end of any list all the same.
+      std::int64_t i = 0;
+      if (!parse_int64(part, i) || i < 0 || static_cast<std::uint64_t>(i) >= cur.size())
+        throw InputError(at + ": index " + shown(part) + " is past the end of a list of " + std::to_string(cur.size()) +
+                         " (indices start at 0)");
+      next = cur[static_cast<std::size_t>(i)];
     } else {
       if (!cur.IsMap() && !cur.IsNull() && cur.IsDefined())
-        throw InputError("--set " + path + ": '" + part + "' is not inside a mapping");
+        throw InputError(at + ": '" + shown(part) + "' is not inside a mapping");
       next = cur[part];
     }
     if (last) {

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "kernels/kernel.hpp"
 #include "neighbours/cell_grid.hpp"
 
@@ -213,6 +215,84 @@ Box<Dim> block_box(const GeometryBlock& g) {
   return b;
 }
 
+/// Cells of a CellGrid of `cell` over `box`, as CellGrid::build counts them (in double: the count of a hostile
+/// domain does not fit in an integer).
+template <int Dim>
+double grid_cells(const Box<Dim>& box, double cell, double& widest_axis) {
+  double total = 1.0;
+  widest_axis = 0.0;
+  for (int d = 0; d < Dim; ++d) {
+    const double n = std::max(1.0, std::floor((box.hi[d] - box.lo[d]) / cell) + 1.0);
+    widest_axis = std::max(widest_axis, n);
+    total *= n;
+  }
+  return total;
+}
+
+/// Refuse, before the cell grids are allocated, a domain whose cells cannot fit next to the particles: the check
+/// grid below (cells of dx over the domain) and the neighbour search's (cells of the kernel support over the domain
+/// widened by the support on periodic axes) each hold 16 bytes per cell while they are built (cell offsets and
+/// their copy, 8 bytes each). A cell count per axis must also fit in an int (CellGrid's coordinates).
+template <int Dim>
+void check_grid_memory(const Case& c, const Box<Dim>& domain, double n_particles) {
+  const double dx = c.particle_spacing;
+  const double support = Kernel<Dim>::support_in_h(parse_kernel_type(c.kernel.type)) * c.h();
+  Box<Dim> search = domain;
+  for (int d = 0; d < Dim; ++d)
+    if (c.periodic[d]) search.lo[d] -= support, search.hi[d] += support;
+  double widest_check = 0.0, widest_search = 0.0;
+  const double cells = grid_cells(domain, dx, widest_check) + grid_cells(search, support, widest_search);
+  std::ostringstream count;
+  count.precision(3);
+  if (std::isfinite(cells)) {
+    count << "about " << cells;
+  } else {
+    count << "more than 1e308";  // a double's range: the domain is astronomically large
+  }
+  const double bytes = 16.0 * cells + n_particles * estimated_bytes_per_particle(Dim);
+  const double available = available_memory_bytes();
+  const double int_max = static_cast<double>(std::numeric_limits<int>::max());
+  if (!(bytes <= 0.8 * available) || !(std::max(widest_check, widest_search) <= int_max)) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << (c.domain.given ? c.domain.at + ": key 'domain'" : c.source + ": key 'geometry'") << ": the domain ("
+        << domain.lo.transpose() << ") - (" << domain.hi.transpose() << ") cut into cells of " << dx
+        << " m (particle_spacing) makes " << count.str() << " cells; with the particles that needs "
+        << (std::isfinite(bytes) ? "about " : "more than ") << (std::isfinite(bytes) ? bytes / 1e9 : 1e299)
+        << " GB, more than the " << 0.8 * available / 1e9
+        << " GB this machine can spare (or more than 2^31 cells along an axis): "
+        << (c.domain.given ? "use a smaller domain" : "keep the blocks closer together") << " or a larger spacing";
+    throw InputError(msg.str());
+  }
+}
+
+/// The domain build_scene will use, from the blocks alone (before any particle exists): the given domain, or the
+/// blocks' bounding box (walls with their layers, a wavy surface with its crests) plus the margin build_scene adds.
+/// It contains the domain computed from the particles, so a check on it is a check on that.
+template <int Dim>
+Box<Dim> estimated_domain(const Case& c) {
+  Box<Dim> box;
+  if (c.domain.given) {
+    for (int d = 0; d < Dim; ++d) box.lo[d] = c.domain.min[d], box.hi[d] = c.domain.max[d];
+    return box;
+  }
+  const double dx = c.particle_spacing;
+  box.lo.setConstant(std::numeric_limits<double>::infinity());
+  box.hi.setConstant(-std::numeric_limits<double>::infinity());
+  for (const auto& g : c.geometry) {
+    const double layers = g.type == GeometryBlock::Type::fluid_box ? 0.0 : tank_layers(c, g) * dx;
+    for (int d = 0; d < Dim; ++d) {
+      const double crest = g.has_surface_wave && d == Dim - 1 ? std::abs(g.wave_amplitude) : 0.0;
+      box.lo[d] = std::min(box.lo[d], g.min[d] - layers);
+      box.hi[d] = std::max(box.hi[d], g.max[d] + layers + crest);
+    }
+  }
+  const Vec<Dim> margin = (0.1 * box.extent()).array() + 2.0 * c.h();
+  box.lo -= margin;
+  box.hi += margin;
+  return box;
+}
+
 }  // namespace
 
 double estimate_particle_count(const Case& c) {
@@ -237,6 +317,8 @@ Scene<Dim> build_scene(const Case& c) {
         << 0.8 * available / 1e9 << " GB this machine can spare (or more than 2^31 particles): use a larger spacing";
     throw InputError(msg.str());
   }
+  // The cells too, before any particle is made: a domain of +-1e6 m would otherwise end in std::bad_alloc.
+  check_grid_memory(c, estimated_domain<Dim>(c), n_estimate);
 
   Scene<Dim> scene;
   auto& p = scene.particles;
@@ -247,18 +329,21 @@ Scene<Dim> build_scene(const Case& c) {
 
   // Walls first, so that fluid can be checked against them.
   std::vector<int> block_of_particle;
+  std::set<std::string> group_names;  // a set: comparing every pair of blocks would cost O(n^2)
+  TimeSeriesFiles time_series;        // a file named by many blocks is read once
   for (std::size_t b = 0; b < c.geometry.size(); ++b) {
     const auto& g = c.geometry[b];
     if (g.type == GeometryBlock::Type::fluid_box) continue;
+    if (!group_names.insert(g.group).second)
+      throw InputError(at(c, g) + ": wall group name '" + shown(g.group) + "' is used twice");
     WallGroup<Dim> group;
     group.name = g.group;
-    group.motion = make_motion<Dim>(g.motion, c.source);
-    for (const auto& other : scene.groups)
-      if (other.name == group.name) throw InputError(at(c, g) + ": wall group name '" + g.group + "' is used twice");
+    group.motion = make_motion<Dim>(g.motion, c.source, &time_series);
     const auto gi = static_cast<std::int32_t>(scene.groups.size());
     scene.groups.push_back(group);
     const Kind kind = group.motion ? Kind::moving_wall : Kind::fixed_wall;
     const RigidState<Dim> start = group.at(0.0);
+    const std::size_t before = p.size();
     for_each_block_point<Dim>(c, g, [&](const Vec<Dim>& x, bool wall) {
       if (g.type == GeometryBlock::Type::tank && !wall) return;
       p.add(x, kind, gi, mass, rho, next_id++);
@@ -268,6 +353,11 @@ Scene<Dim> build_scene(const Case& c) {
       block_of_particle.push_back(static_cast<int>(b));
     });
     if (g.type == GeometryBlock::Type::tank) scene.tank_interiors.push_back(block_box<Dim>(g));
+    // A wall_box thinner than dx holds no particle: it would be no wall at all, and the overlap check below, which
+    // finds a wall_box through its cells, relies on every wall_box being made of particles.
+    if (g.type == GeometryBlock::Type::wall_box && p.size() == before)
+      throw InputError(at(c, g) + ": wall_box is thinner than one particle spacing (" + std::to_string(dx) +
+                       "): it holds no particle");
   }
   const std::size_t n_wall = p.size();
 
@@ -348,6 +438,26 @@ Scene<Dim> build_scene(const Case& c) {
   const double too_close = 0.5 * dx;
   CellGrid<Dim> grid;
   grid.build(scene.domain, dx, p.position, p.size());
+  // The wall_box blocks by the grid cells they cover, so that a fluid particle is tested against the few wall boxes
+  // around it, not against every block (which would cost particles x blocks). A box covers about as many cells of
+  // size dx as it holds particles, so this map is no larger than the particles.
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> wall_boxes_by_cell;
+  for (std::size_t b = 0; b < c.geometry.size(); ++b) {
+    const auto& w = c.geometry[b];
+    if (w.type != GeometryBlock::Type::wall_box) continue;
+    const Box<Dim> box = block_box<Dim>(w);
+    const auto lo = grid.cell_coords(box.lo), hi = grid.cell_coords(box.hi);
+    auto k = lo;
+    while (true) {
+      wall_boxes_by_cell[grid.cell_index(k)].push_back(b);
+      int d = 0;
+      while (d < Dim && ++k[d] > hi[d]) {
+        k[d] = lo[d];
+        ++d;
+      }
+      if (d == Dim) break;
+    }
+  }
   for (std::size_t i = n_wall; i < p.size(); ++i) {
     const auto& g = c.geometry[block_of_particle[i]];
     const Vec<Dim> xi = p.position[i];
@@ -361,11 +471,13 @@ Scene<Dim> build_scene(const Case& c) {
         throw InputError(msg.str());
       }
     }
-    for (std::size_t b = 0; b < c.geometry.size(); ++b) {
-      const auto& w = c.geometry[b];
-      if (w.type == GeometryBlock::Type::wall_box && block_box<Dim>(w).contains_strictly(xi, 1e-9 * dx))
-        throw InputError(at(c, g) + ": fluid_box overlaps the wall_box at " + at(c, w));
-    }
+    const auto near = wall_boxes_by_cell.find(grid.cell_index(grid.cell_coords(xi)));
+    if (near != wall_boxes_by_cell.end())
+      for (const std::size_t b : near->second) {
+        const auto& w = c.geometry[b];
+        if (block_box<Dim>(w).contains_strictly(xi, 1e-9 * dx))
+          throw InputError(at(c, g) + ": fluid_box overlaps the wall_box at " + at(c, w));
+      }
     grid.for_each_candidate(xi, [&](std::int32_t j) {
       if (static_cast<std::size_t>(j) == i || (xi - p.position[j]).norm() >= too_close) return;
       const auto& other = c.geometry[block_of_particle[j]];
@@ -376,19 +488,15 @@ Scene<Dim> build_scene(const Case& c) {
     });
   }
 
-  auto group_exists = [&](const std::string& name) {
-    for (const auto& g : scene.groups)
-      if (g.name == name) return true;
-    return false;
-  };
+  auto group_exists = [&](const std::string& name) { return group_names.count(name) > 0; };
   for (const auto& probe : c.probes)
     if (!probe.group.empty() && !group_exists(probe.group))
       throw InputError(c.source + ":" + std::to_string(probe.line) + ": probe '" + probe.name + "': no wall group '" +
-                       probe.group + "'");
+                       shown(probe.group) + "'");
   for (const auto& gauge : c.gauges)
     if (!gauge.group.empty() && !group_exists(gauge.group))
       throw InputError(c.source + ":" + std::to_string(gauge.line) + ": gauge '" + gauge.name + "': no wall group '" +
-                       gauge.group + "'");
+                       shown(gauge.group) + "'");
   for (const auto& probe : c.probes) {
     Vec<Dim> x;
     for (int d = 0; d < Dim; ++d) x[d] = probe.position[d];

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace isph {
 
@@ -210,15 +211,16 @@ class SolitaryMotion : public PrescribedMotion<Dim> {
   std::vector<double> x_;
 };
 
-/// Displacement (and angle) from a CSV time series, linearly interpolated.
+/// Displacement (and angle) from a CSV time series, linearly interpolated. The table is shared by every block that
+/// names the same file.
 template <int Dim>
 class TimeSeriesMotion : public PrescribedMotion<Dim> {
  public:
-  TimeSeriesMotion(std::vector<double> t, std::vector<Vec<Dim>> d, std::vector<double> angle, const Vec<Dim>& centre,
-                   std::string file)
-      : t_(std::move(t)), d_(std::move(d)), angle_(std::move(angle)), centre_(centre), file_(std::move(file)) {
-    spacing_ = t_.back() - t_.front();
-    for (std::size_t i = 1; i < t_.size(); ++i) spacing_ = std::min(spacing_, t_[i] - t_[i - 1]);
+  TimeSeriesMotion(std::shared_ptr<const TimeSeriesTable> table, const Vec<Dim>& centre, std::string file)
+      : table_(std::move(table)), centre_(centre), file_(std::move(file)) {
+    const auto& t = table_->time;
+    spacing_ = t.back() - t.front();
+    for (std::size_t i = 1; i < t.size(); ++i) spacing_ = std::min(spacing_, t[i] - t[i - 1]);
   }
 
   RigidState<Dim> at(double t) const override {
@@ -241,36 +243,110 @@ class TimeSeriesMotion : public PrescribedMotion<Dim> {
   std::string describe() const override { return "time series from " + file_; }
 
  private:
+  Vec<Dim> row(std::size_t i) const {
+    Vec<Dim> d;
+    for (int k = 0; k < Dim; ++k) d[k] = table_->displacement[i * Dim + static_cast<std::size_t>(k)];
+    return d;
+  }
   void sample(double t, Vec<Dim>& d, double& angle) const {
-    if (t <= t_.front()) {
-      d = d_.front();
-      angle = angle_.front();
+    const auto& times = table_->time;
+    if (t <= times.front()) {
+      d = row(0);
+      angle = table_->angle.front();
       return;
     }
-    if (t >= t_.back()) {
-      d = d_.back();
-      angle = angle_.back();
+    if (t >= times.back()) {
+      d = row(times.size() - 1);
+      angle = table_->angle.back();
       return;
     }
-    const auto hi = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin());
+    const auto hi = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
     const std::size_t lo = hi - 1;
-    const double f = (t - t_[lo]) / (t_[hi] - t_[lo]);
-    d = (1.0 - f) * d_[lo] + f * d_[hi];
-    angle = (1.0 - f) * angle_[lo] + f * angle_[hi];
+    const double f = (t - times[lo]) / (times[hi] - times[lo]);
+    d = (1.0 - f) * row(lo) + f * row(hi);
+    angle = (1.0 - f) * table_->angle[lo] + f * table_->angle[hi];
   }
 
-  std::vector<double> t_;
-  std::vector<Vec<Dim>> d_;
-  std::vector<double> angle_;
+  std::shared_ptr<const TimeSeriesTable> table_;
   Vec<Dim> centre_;
   std::string file_;
   double spacing_ = 1.0;
 };
 
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
+}
+
 }  // namespace
 
+TimeSeriesTable parse_time_series(const std::string& text, const std::string& path, int dimension) {
+  const std::string columns = "time,dx,dy" + std::string(dimension == 3 ? ",dz" : "") + "[,theta]";
+  const std::size_t min_cells = 1 + static_cast<std::size_t>(dimension), max_cells = min_cells + 1;
+  TimeSeriesTable table;
+  table.dimension = dimension;
+  std::size_t row = 0, begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(begin, end - begin);
+    begin = end + 1;
+    if (++row == 1 || trimmed(line).empty()) continue;  // the header, and blank lines
+    const std::string at = shown(path, 200) + ":" + std::to_string(row) + ": ";
+    std::vector<double> values;
+    std::size_t from = 0;
+    while (true) {
+      const std::size_t comma = line.find(',', from);
+      const std::string cell =
+          trimmed(line.substr(from, comma == std::string::npos ? std::string::npos : comma - from));
+      // One cell past the widest row is enough to refuse: a line of a million cells is not split any further.
+      if (values.size() == max_cells)
+        throw InputError(at + "more than " + std::to_string(max_cells) + " values; expected " + columns);
+      double v = 0.0;
+      if (!parse_decimal(cell, v))
+        throw InputError(at + "'" + shown(cell) + "' is not a number (decimal notation, e.g. 0.01 or 1e-3)");
+      values.push_back(v);
+      if (comma == std::string::npos) break;
+      from = comma + 1;
+    }
+    if (values.size() < min_cells) throw InputError(at + "expected " + columns);
+    if (!table.time.empty() && !(values[0] > table.time.back())) throw InputError(at + "times must increase");
+    table.time.push_back(values[0]);
+    for (std::size_t k = 1; k < min_cells; ++k) table.displacement.push_back(values[k]);
+    table.angle.push_back(values.size() == max_cells ? values.back() : 0.0);
+  }
+  if (table.time.size() < 2)
+    throw InputError(shown(path, 200) + ": the time series needs at least two rows after its header (" + columns + ")");
+  return table;
+}
+
+std::shared_ptr<const TimeSeriesTable> TimeSeriesFiles::get(const std::string& path, int dimension,
+                                                            const std::string& at) {
+  // One file under several spellings (./a.csv, a.csv) is still one file.
+  std::error_code ec;
+  const std::string key = std::filesystem::weakly_canonical(path, ec).string() + "|" + std::to_string(dimension);
+  const auto found = tables_.find(ec ? path : key);
+  if (found != tables_.end()) return found->second;
+  std::string text;
+  try {
+    text = read_limited_file(path, std::min(time_series_file_limit, time_series_total_limit - bytes_), "time series");
+  } catch (const InputError& e) {
+    if (bytes_ > 0 && time_series_total_limit - bytes_ < time_series_file_limit &&
+        std::string(e.what()).find("larger than the limit") != std::string::npos)
+      throw InputError(at + ": the time-series files of this case together exceed the limit of " +
+                       format_bytes(time_series_total_limit) + " (docs/usage.md, \"Limits\")");
+    throw InputError(at + ": " + e.what());
+  }
+  bytes_ += text.size();
+  auto table = std::make_shared<const TimeSeriesTable>(parse_time_series(text, path, dimension));
+  tables_.emplace(ec ? path : key, table);
+  return table;
+}
+
 template <int Dim>
-std::unique_ptr<PrescribedMotion<Dim>> make_motion(const MotionSpec& spec, const std::string& source) {
+std::unique_ptr<PrescribedMotion<Dim>> make_motion(const MotionSpec& spec, const std::string& source,
+                                                   TimeSeriesFiles* files) {
   const std::string at = source + ":" + std::to_string(spec.line) + ": motion";
   Envelope envelope{spec.ramp, spec.stop, spec.period};
   if (spec.type == "constant") return std::make_unique<ConstantMotion<Dim>>(to_vec<Dim>(spec.velocity));
@@ -294,45 +370,16 @@ std::unique_ptr<PrescribedMotion<Dim>> make_motion(const MotionSpec& spec, const
   }
   if (spec.type == "solitary") return std::make_unique<SolitaryMotion<Dim>>(spec.wave_height, spec.depth, spec.gravity);
   if (spec.type == "time_series") {
-    std::ifstream in(spec.file);
-    if (!in) throw InputError(at + ": cannot open the time series '" + spec.file + "'");
-    std::string line;
-    std::getline(in, line);  // header
-    std::vector<double> t, angle;
-    std::vector<Vec<Dim>> d;
-    int row = 1;
-    while (std::getline(in, line)) {
-      ++row;
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      std::stringstream ss(line);
-      std::vector<double> values;
-      for (std::string cell; std::getline(ss, cell, ',');) {
-        char* end = nullptr;
-        const double v = std::strtod(cell.c_str(), &end);
-        if (end == cell.c_str() || !std::isfinite(v))
-          throw InputError(spec.file + ":" + std::to_string(row) + ": '" + cell + "' is not a number");
-        values.push_back(v);
-      }
-      if (values.size() < 1 + static_cast<std::size_t>(Dim))
-        throw InputError(spec.file + ":" + std::to_string(row) + ": expected time,dx,dy" +
-                         std::string(Dim == 3 ? ",dz" : "") + "[,theta]");
-      if (!t.empty() && !(values[0] > t.back()))
-        throw InputError(spec.file + ":" + std::to_string(row) + ": times must increase");
-      t.push_back(values[0]);
-      Vec<Dim> x;
-      for (int k = 0; k < Dim; ++k) x[k] = values[1 + k];
-      d.push_back(x);
-      angle.push_back(values.size() > static_cast<std::size_t>(1 + Dim) ? values[1 + Dim] : 0.0);
-    }
-    if (t.size() < 2) throw InputError(at + ": the time series '" + spec.file + "' needs at least two rows");
-    return std::make_unique<TimeSeriesMotion<Dim>>(t, d, angle, to_vec<Dim>(spec.centre), spec.file);
+    TimeSeriesFiles own;
+    const auto table = (files ? files : &own)->get(spec.file, Dim, at);
+    return std::make_unique<TimeSeriesMotion<Dim>>(table, to_vec<Dim>(spec.centre), spec.file);
   }
   return nullptr;
 }
 
 template struct RigidState<2>;
 template struct RigidState<3>;
-template std::unique_ptr<PrescribedMotion<2>> make_motion<2>(const MotionSpec&, const std::string&);
-template std::unique_ptr<PrescribedMotion<3>> make_motion<3>(const MotionSpec&, const std::string&);
+template std::unique_ptr<PrescribedMotion<2>> make_motion<2>(const MotionSpec&, const std::string&, TimeSeriesFiles*);
+template std::unique_ptr<PrescribedMotion<3>> make_motion<3>(const MotionSpec&, const std::string&, TimeSeriesFiles*);
 
 }  // namespace isph

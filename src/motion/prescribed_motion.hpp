@@ -21,6 +21,8 @@
 //
 // The ramp multiplies the displacement by r(t) = (1 - cos(pi t / ramp)) / 2 for t < ramp (and 1 after), which
 // starts the motion with zero velocity.
+#include <cstddef>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,10 +70,41 @@ class PrescribedMotion {
   virtual std::string describe() const = 0;
 };
 
+/// Size limit of one time-series file, and of all the time-series files of one case together (docs/usage.md,
+/// "Limits"). 16 MiB is 400 000 rows of "t,dx,dy,theta" at 40 bytes: a paddle signal sampled at 1 kHz for 400 s,
+/// parsed in well under a second into 13 MB. The total bounds a case whose many blocks name many files; a file named
+/// by several blocks is read once (TimeSeriesFiles).
+constexpr std::size_t time_series_file_limit = std::size_t{16} << 20;
+constexpr std::size_t time_series_total_limit = std::size_t{64} << 20;
+
+/// The rows of one time-series file: time, Dim displacements, angle (0 when the file has no theta column).
+struct TimeSeriesTable {
+  int dimension = 2;
+  std::vector<double> time;
+  std::vector<double> displacement;  ///< Dim values per row
+  std::vector<double> angle;
+};
+
+/// The time-series files of one case, each read (and checked) once, within time_series_total_limit together.
+class TimeSeriesFiles {
+ public:
+  /// The table of `path` for a case of `dimension`; `at` ("file:line: motion") prefixes messages.
+  std::shared_ptr<const TimeSeriesTable> get(const std::string& path, int dimension, const std::string& at);
+
+ private:
+  std::map<std::string, std::shared_ptr<const TimeSeriesTable>> tables_;
+  std::size_t bytes_ = 0;
+};
+
+/// Read a time-series CSV file: a header line, then rows "time,dx,dy[,dz][,theta]" of decimal numbers with
+/// increasing times. Throws InputError naming file:row and the cell.
+TimeSeriesTable parse_time_series(const std::string& text, const std::string& path, int dimension);
+
 /// Build a motion from its parameters. Throws InputError (naming `source`:line) for bad parameters or an unreadable
-/// time-series file.
+/// time-series file. Time-series files come from `files` (read once per case) or, without it, are read here.
 template <int Dim>
-std::unique_ptr<PrescribedMotion<Dim>> make_motion(const MotionSpec& spec, const std::string& source);
+std::unique_ptr<PrescribedMotion<Dim>> make_motion(const MotionSpec& spec, const std::string& source,
+                                                   TimeSeriesFiles* files = nullptr);
 
 /// Piston stroke S for waves of height H, period T on depth h (Biesel's linear transfer function), and k.
 double piston_stroke(double height, double period, double depth, double gravity, double* wavenumber = nullptr);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include "core/error.hpp"
 
 namespace isph {
@@ -16,6 +17,10 @@ void CellGrid<Dim>::build(const Box<Dim>& box, double cell_size, const std::vect
   std::int64_t total = 1;
   for (int d = 0; d < Dim; ++d) {
     const double cells = std::floor((box.hi[d] - box.lo[d]) * inv_cell_size_) + 1.0;
+    // build_scene refuses a domain whose cells do not fit (check_grid_memory); past that, a count that does not fit
+    // in an int is a bug, not an input.
+    ISPH_VERIFY(cells <= static_cast<double>(std::numeric_limits<int>::max()),
+                "cells along axis " << d << ": " << cells);
     n_[d] = static_cast<int>(std::max(1.0, cells));
     total *= n_[d];
   }

@@ -31,7 +31,7 @@ isph_cli_test(too_many_particles 2 "too_many_particles.yaml:3: key 'particle_spa
               run ${bad}/too_many_particles.yaml --out ${out})
 isph_cli_test(probe_outside 2 "probe_outside.yaml:9: probe 'p1' at .* is outside the domain"
               run ${bad}/probe_outside.yaml --out ${out})
-isph_cli_test(binary_garbage 2 "binary_garbage.yaml(:[0-9]+)?: (malformed YAML|the case file)"
+isph_cli_test(binary_garbage 2 "binary_garbage.yaml(:[0-9]+)?: (malformed YAML|the case file|byte [0-9]+ is not valid UTF-8)"
               run ${bad}/binary_garbage.yaml --out ${out})
 isph_cli_test(bad_restart_frame 3 "not_a_frame.h5: cannot open as an HDF5 frame"
               run ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml --out ${out} --restart ${bad}/not_a_frame.h5)
