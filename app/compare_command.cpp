@@ -42,6 +42,7 @@ int run_compare(const CommandLine& cl) {
 
   RunOptions isph_options, wcsph_options;
   isph_options.print_config = wcsph_options.print_config = false;
+  wcsph_options.warn_unused_ppe_options = false;  // the -ppe_ options are given for the ISPH run
   isph_options.out_dir = root + "/isph";
   wcsph_options.out_dir = root + "/wcsph";
   Case c = isph_case;

@@ -88,15 +88,6 @@ int main(int argc, char** argv) {
       status = isph::run_compare(cl);
     } else {
       const isph::Case c = isph::read_case(cl.case_path, cl.overrides);
-      // The options are checked for WCSPH too (a bad one is refused either way), but nothing uses them.
-      if (c.scheme == "wcsph" && rank == 0)
-        for (const auto& a : cl.petsc_args)
-          if (a.rfind("-ppe_", 0) == 0) {
-            std::cerr << "isph: warning: scheme wcsph has no pressure solver: the -ppe_ options are checked but have "
-                         "no effect"
-                      << std::endl;
-            break;
-          }
       isph::RunOptions options;
       options.out_dir = cl.out_dir;
       options.restart = cl.restart;

@@ -63,14 +63,22 @@ std::vector<std::pair<std::string, std::string>> ppe_options() {
 /// names the value, not the option (e.g. "Input string abc has no numeric value"), so the option is the one whose
 /// value the message mentions, or else one given without a value.
 [[noreturn]] void refuse_options(const std::string& petsc_message) {
+  const auto given = ppe_options();
   std::string culprit;
-  for (const auto& [name, value] : ppe_options())
+  for (const auto& [name, value] : given)
     if (!value.empty() && petsc_message.find(value) != std::string::npos) culprit = name + " " + value;
   if (culprit.empty())
-    for (const auto& [name, value] : ppe_options())
+    for (const auto& [name, value] : given)
       if (value.empty() && culprit.empty()) culprit = name + " (given without a value)";
-  throw InputError("PETSc option " + (culprit.empty() ? std::string("error") : shown(culprit, 80)) +
-                   ": PETSc says: " + shown(petsc_message, 160) + " (docs/usage.md lists the -ppe_ options)");
+  // Otherwise (an error that the set-up finds, e.g. -ppe_pc_type fieldsplit): the one -ppe_ option, or all of them.
+  if (culprit.empty() && given.size() == 1) culprit = given[0].first + " " + given[0].second;
+  if (culprit.empty()) {
+    culprit = "error (one of";
+    for (const auto& [name, value] : given) culprit += " " + name + (value.empty() ? "" : " " + value);
+    culprit += ")";
+  }
+  throw InputError("PETSc option " + shown(culprit, 120) + ": PETSc says: " + shown(petsc_message, 160) +
+                   " (docs/usage.md lists the -ppe_ options)");
 }
 
 /// A value PETSc accepts but that would make every solve fail or run away: refused like an out-of-range case key,
@@ -85,6 +93,7 @@ void check_tolerances(KSP ksp) {
     v << value;
     throw InputError("PETSc option " + option + " " + v.str() + ": expected " + expected);
   };
+  const auto integer = [](double v) { return std::to_string(static_cast<long long>(v)); };
   const auto [rtol_lo, rtol_hi] = range("rtol");
   if (!(rtol >= rtol_lo && rtol <= rtol_hi)) {
     std::ostringstream r;
@@ -98,12 +107,15 @@ void check_tolerances(KSP ksp) {
   const auto [it_lo, it_hi] = range("max_iterations");
   if (!(max_it >= it_lo && max_it <= it_hi)) {
     std::ostringstream r;
-    r << "an integer in [" << it_lo << ", " << it_hi << "], the range of pressure_solver.max_iterations";
+    r << "an integer in [" << integer(it_lo) << ", " << integer(it_hi)
+      << "], the range of pressure_solver.max_iterations";
     refuse("-ppe_ksp_max_it", static_cast<double>(max_it), r.str());
   }
 }
 
 }  // namespace
+
+bool ppe_options_given() { return !ppe_options().empty(); }
 
 PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& options)
     : comm_(comm), reuse_steps_(options.reuse_preconditioner) {

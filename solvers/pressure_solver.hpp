@@ -41,6 +41,9 @@ struct PpeSolveResult {
 /// Name of a KSP convergence reason (e.g. DIVERGED_ITS).
 std::string converged_reason_name(KSPConvergedReason reason);
 
+/// Whether any -ppe_ option is in PETSc's options database (the command line).
+bool ppe_options_given();
+
 class PressureSolver {
  public:
   /// Applies the case's settings and then the -ppe_ options, and sets the KSP up once on a small system, so that

@@ -66,7 +66,13 @@ class Simulation {
         output_stage_(log_.add("output", "isphOutput")) {
     // The WCSPH scheme has no pressure solver, but a -ppe_ option given to it is checked all the same: a bad option
     // is refused whichever scheme the case chose (docs/usage.md), and `isph compare` hands the same options to both.
-    if (c.scheme == "wcsph") PressureSolver check(system_.comm.comm(), c.pressure_solver);
+    if (c.scheme == "wcsph") {
+      PressureSolver check(system_.comm.comm(), c.pressure_solver);
+      if (options.warn_unused_ppe_options && ppe_options_given() && system_.comm.is_root())
+        std::cerr << "isph: warning: scheme wcsph has no pressure solver: the -ppe_ options were checked but have "
+                     "no effect"
+                  << std::endl;
+    }
     const bool restart = !options.restart.empty();
     if (restart) restore(options.restart);
     if (options.check_only) return;

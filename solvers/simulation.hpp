@@ -16,7 +16,9 @@ struct RunOptions {
   std::string restart;  ///< restart from this frame file, or from the newest complete frame in this directory
   bool print_config = true;
   bool progress = true;
-  bool check_only = false;  ///< build and check everything, touch no file (check_simulation)
+  bool check_only = false;
+  bool warn_unused_ppe_options = true;  ///< say that -ppe_ options do nothing for WCSPH (isph compare: they are ISPH's)
+                                        ///< ///< build and check everything, touch no file (check_simulation)
 };
 
 /// Everything run_simulation() refuses before it touches the output directory (the case's particles and memory,

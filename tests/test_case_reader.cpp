@@ -3,11 +3,13 @@
 // the geometry checks of build_scene (src/geometry/scene.hpp).
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "case/case.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "geometry/scene.hpp"
 
 namespace {
@@ -65,6 +67,16 @@ std::string scene_error(const std::string& text) {
   const isph::Case c = isph::read_case_text(text, "test.yaml");
   try {
     isph::build_scene<Dim>(c);
+  } catch (const isph::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// The message of the InputError that reading the case file at `path` throws; "" if it reads fine.
+std::string read_case_error(const std::string& path) {
+  try {
+    isph::read_case(path);
   } catch (const isph::InputError& e) {
     return e.what();
   }
@@ -310,4 +322,105 @@ geometry:
   - {type: fluid_box, min: [0, 0, 0], max: [0.2, 0.3, 0.1]}
 )");
   CHECK_THAT(outside_3d, Contains("test.yaml:7") && Contains("outside every tank"));
+}
+
+TEST_CASE("hostile input: integers are read exactly as 64 bits and refused outside their range", "[case][hostile]") {
+  // Each of these ran before, truncated to 32 bits: 4294967298 = 2^32 + 2 ran as dimension 2.
+  CHECK_THAT(read_error(with_line(2, "dimension: 4294967298")),
+             Contains("test.yaml:2: key 'dimension': value 4294967298 is outside the accepted range [2, 3]"));
+  CHECK_THAT(read_error(with_line(6, "  - {type: tank, min: [0, 0], max: [0.3, 0.3], layers: 4294967299}")),
+             Contains("key 'geometry.0.layers': value 4294967299 is outside the accepted range [0, 20]"));
+  CHECK_THAT(read_error(base_text, {{"pressure_solver.reuse_preconditioner", "4294967301"}}),
+             Contains("outside the accepted range [1, 1000]"));
+  CHECK_THAT(read_error(base_text, {{"neighbours.reorder_interval", "4294967296"}}),
+             Contains("outside the accepted range [0, 2147483647]"));
+  CHECK_THAT(read_error(base_text, {{"pressure_solver.max_iterations", "4294967297"}}),
+             Contains("outside the accepted range [1, 1000000]"));
+  CHECK_THAT(read_error(base_text, {{"dimension", "4294967298"}}), Contains("--set dimension"));
+  // Past 64 bits, and not integers at all.
+  CHECK_THAT(read_error(base_text, {{"dimension", "99999999999999999999"}}), Contains("outside the accepted range"));
+  CHECK_THAT(read_error(base_text, {{"dimension", "2.0"}}), Contains("'2.0' is not an integer"));
+  CHECK_THAT(read_error(base_text, {{"dimension", "0x2"}}), Contains("'0x2' is not an integer"));
+  // A list index past 64 bits is past the end of the list, with a message (it was std::stoul's exception).
+  CHECK_THAT(read_error(base_text, {{"geometry.99999999999999999999.max", "[1, 1]"}}),
+             Contains("--set geometry.99999999999999999999.max: index 99999999999999999999 is past the end"));
+}
+
+TEST_CASE("hostile input: numbers are decimal, with nothing after them", "[case][hostile]") {
+  double v = 0.0;
+  for (const char* good : {"1", "-2.5", "+.5", "3.", "1e-3", "2.5E+4", "1e-400"}) CHECK(isph::parse_decimal(good, v));
+  for (const char* bad : {"", ".", "0x10", "0x1p-4", "inf", "-inf", "nan", "0.01abc", " 1", "1 ", "1e", "1e+", "--1"})
+    CHECK_FALSE(isph::parse_decimal(bad, v));
+  bool out_of_range = false;
+  CHECK_FALSE(isph::parse_decimal("1e999", v, &out_of_range));
+  CHECK(out_of_range);
+  std::int64_t i = 0;
+  CHECK(isph::parse_int64("-9223372036854775808", i));
+  CHECK(i == INT64_MIN);
+  CHECK_FALSE(isph::parse_int64("9223372036854775808", i, &out_of_range));
+  CHECK(out_of_range);
+  CHECK_THAT(read_error(with_line(4, "time: {end: 0x10}")), Contains("value '0x10' is not a number"));
+}
+
+TEST_CASE("hostile input: one document, no tags, valid UTF-8, bounded nesting and fixed-length lists",
+          "[case][hostile]") {
+  CHECK_THAT(read_error(base_text + "---\nname: second\n"), Contains("test.yaml:8: a second YAML document"));
+  CHECK_THAT(read_error(with_line(1, "name: !custom t")), Contains("test.yaml:1: tag '!custom'"));
+  CHECK_THAT(read_error(with_line(1, "name: !!str t")), Contains("tag 'tag:yaml.org,2002:str'"));
+  CHECK_THAT(read_error(with_line(1, "name: t\xff")), Contains("test.yaml:1: byte 7 is not valid UTF-8"));
+  CHECK_THAT(read_error(with_line(1, "name: t\xc0\xaf")), Contains("not valid UTF-8"));  // an overlong '/'
+  CHECK(read_error(with_line(1, "name: t # caf\xc3\xa9")).empty());                      // UTF-8 in a comment
+  CHECK_THAT(read_error(base_text + "extra: " + std::string(600, '[') + std::string(600, ']') + "\n"),
+             Contains("test.yaml:8: nesting deeper than 16 levels"));
+  // A list the schema fixes to one number per axis is refused at its fourth item, whatever its length.
+  CHECK_THAT(read_error(with_inserted(4, "gravity: [0, 0, 0, 0, 0, 0]")),
+             Contains("test.yaml:4: key 'gravity': a list of more than 3 items"));
+  CHECK_THAT(read_error(base_text, {{"gravity", "[0, 0, 0, 0]"}}), Contains("--set gravity"));
+  // ... while the lists of blocks, probes, gauges and points may be long, also from --set.
+  CHECK(read_error(base_text, {{"geometry",
+                                "[{type: fluid_box, min: [0, 0], max: [1, 1]}, {type: wall_box, "
+                                "min: [2, 0], max: [3, 1]}, {type: wall_box, min: [4, 0], max: [5, 1]}, "
+                                "{type: wall_box, min: [6, 0], max: [7, 1]}]"}})
+            .empty());
+  // A quote left open would make the rest of the file one string.
+  CHECK_THAT(read_error(with_line(1, "name: \"t")), Contains("test.yaml:1: the quote \" opened here is never closed"));
+  CHECK_THAT(read_error(with_line(1, "name: 't")), Contains("the quote ' opened here is never closed"));
+  CHECK(read_error(with_line(1, "name: 'it''s'")).find("never closed") == std::string::npos);
+}
+
+TEST_CASE("hostile input: names are plain, and every echoed value is short", "[case][hostile]") {
+  CHECK_THAT(read_error(with_line(1, "name: \"t\\nx\"")), Contains("key 'name': 't\\nx' is not a plain name"));
+  CHECK_THAT(read_error(with_line(1, "name: \"t\\x01\"")), Contains("'t\\x01' is not a plain name"));
+  CHECK_THAT(read_error(with_line(1, "name: ..")), Contains("not a plain name"));
+  CHECK_THAT(read_error(with_line(1, "name: " + std::string(65, 'a'))), Contains("not a plain name"));
+  CHECK(read_error(with_line(1, "name: " + std::string(64, 'a'))).empty());
+  CHECK_THAT(read_error(base_text + "probes:\n  - {name: \"p\\n1\", position: [0.1, 0.1]}\n"),
+             Contains("key 'probes.0.name': 'p\\n1' is not a plain name"));
+  CHECK_THAT(read_error(base_text + "gauges:\n  - {name: \"a,b\", x: 0.1}\n"), Contains("'a,b' is not a plain name"));
+  CHECK_THAT(read_error(with_line(6, "  - {type: tank, group: \"a b\", min: [0, 0], max: [0.3, 0.3]}")),
+             Contains("key 'geometry.0.group': 'a b' is not a plain name"));
+  // A million-character value is echoed as 40 characters and its length.
+  const std::string message = read_error(with_line(1, "name: " + std::string(1000000, 'a')));
+  CHECK_THAT(message, Contains("... (1000000 characters)"));
+  CHECK(message.size() < 300);
+  CHECK(isph::shown("a\tb\x7f") == "a\\tb\\x7F");
+}
+
+TEST_CASE("hostile input: a case file is read up to its size limit only", "[case][hostile]") {
+  CHECK_THAT(read_case_error("/dev/zero"), Contains("/dev/zero: the case file is larger than the limit of 1 MiB"));
+  CHECK_THAT(read_case_error("/tmp"), Contains("/tmp: is a directory, not a case file"));
+  CHECK_THAT(read_case_error("/nonexistent/case.yaml"), Contains("cannot open the case file"));
+}
+
+TEST_CASE("hostile input: the memory of the cells is estimated before they are allocated", "[case][hostile][scene]") {
+  CHECK_THAT(scene_error<2>(with_inserted(4, "domain: {min: [-1e6, -1e6], max: [1e6, 1e6]}")),
+             Contains("test.yaml:4: key 'domain': the domain") && Contains("cells"));
+  CHECK_THAT(scene_error<2>(with_inserted(4, "domain: {min: [-1e300, -1e300], max: [1e300, 1e300]}")),
+             Contains("more than 1e308 cells"));
+  // Blocks far apart make a large default domain.
+  CHECK_THAT(scene_error<2>(base_text + "  - {type: wall_box, min: [1e9, 0], max: [1000000000.1, 0.1]}\n"),
+             Contains("key 'geometry': the domain"));
+  // A wall_box that holds no particle would not be a wall.
+  CHECK_THAT(scene_error<2>(base_text + "  - {type: wall_box, min: [1, 0], max: [1.001, 0.1]}\n"),
+             Contains("wall_box is thinner than one particle spacing"));
 }

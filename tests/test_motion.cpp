@@ -5,7 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
+#include "core/error.hpp"
 #include "motion/prescribed_motion.hpp"
 
 namespace {
@@ -114,4 +117,40 @@ TEST_CASE("Goring paddle follows dX/dt = c eta / (d + eta)", "[unit][motion]") {
   // Total stroke of a solitary-wave paddle: S = sqrt(16 H d / 3) (Goring 1978), within 0.1% (the motion starts and
   // ends where eta is 0.1% of H, and the table ends at 2 t0 + 2/(K c)).
   CHECK(paddle->at(100.0).displacement[0] == Approx(std::sqrt(16 * 0.02 * 0.2 / 3)).epsilon(2e-3));
+}
+
+namespace {
+
+/// The message of the InputError that parsing a 2D time series throws; "" if it parses.
+std::string series_error(const std::string& text) {
+  try {
+    isph::parse_time_series(text, "s.csv", 2);
+  } catch (const isph::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("time series: decimal cells only, a fixed number of columns, increasing times", "[unit][motion]") {
+  using Catch::Matchers::Contains;
+  const auto table = isph::parse_time_series("time,dx,dy\n0,0,0\n\n0.5, 1e-3 ,2\n1,0,0,0.1\n", "s.csv", 2);
+  CHECK(table.time == std::vector<double>{0.0, 0.5, 1.0});
+  CHECK(table.displacement == std::vector<double>{0, 0, 1e-3, 2, 0, 0});
+  CHECK(table.angle == std::vector<double>{0.0, 0.0, 0.1});
+  CHECK_THAT(series_error("t\n0,0,0\n0.01abc,0,0\n"), Contains("s.csv:3: '0.01abc' is not a number"));
+  CHECK_THAT(series_error("t\n0,0,0\n0x1p-4,0,0\n"), Contains("s.csv:3: '0x1p-4' is not a number"));
+  CHECK_THAT(series_error("t\n0,0,0\n1,nan,0\n"), Contains("'nan' is not a number"));
+  CHECK_THAT(series_error("t\n0,0,0\n1,0\n"), Contains("s.csv:3: expected time,dx,dy[,theta]"));
+  // A row of a million cells is refused at the fifth, not split into a million values first.
+  std::string wide = "t\n0";
+  for (int k = 0; k < 1000000; ++k) wide += ",0";
+  CHECK_THAT(series_error(wide), Contains("s.csv:2: more than 4 values"));
+  CHECK_THAT(series_error("t\n1,0,0\n1,0,0\n"), Contains("times must increase"));
+  CHECK_THAT(series_error("t\n1,0,0\n"), Contains("at least two rows"));
+  // A file named by several blocks is read once; /dev/zero is refused at the size limit.
+  isph::TimeSeriesFiles files;
+  CHECK_THROWS_WITH(files.get("/dev/zero", 2, "c.yaml:3: motion"),
+                    Contains("c.yaml:3: motion: /dev/zero: the time series is larger than the limit of 16 MiB"));
 }

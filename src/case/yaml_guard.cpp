@@ -30,8 +30,9 @@ class Guard : public YAML::EventHandler {
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (++documents_ > 1)
-      fail(mark, "a second YAML document starts here: a case file holds one document (remove the '---' line, or "
-                 "split the file)");
+      fail(mark,
+           "a second YAML document starts here: a case file holds one document (remove the '---' line, or "
+           "split the file)");
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, "", nullptr); }
@@ -45,8 +46,7 @@ class Guard : public YAML::EventHandler {
     open(mark, tag, false);
   }
   void OnSequenceEnd() override { stack_.pop_back(); }
-  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t, YAML::EmitterStyle::value) override {
     open(mark, tag, true);
   }
   void OnMapEnd() override { stack_.pop_back(); }
@@ -78,8 +78,9 @@ class Guard : public YAML::EventHandler {
         }
       }
     }
-    fail(mark, std::string("the quote ") + quote + " opened here is never closed (the rest of the file would become one "
-               "string)");
+    fail(mark, std::string("the quote ") + quote +
+                   " opened here is never closed (the rest of the file would become one "
+                   "string)");
   }
 
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {

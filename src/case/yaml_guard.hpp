@@ -25,7 +25,8 @@ constexpr int max_yaml_depth = 16;
 constexpr std::size_t max_fixed_list_length = 3;
 
 /// Parse `text` into one YAML node after the checks above. `source` names it in messages (a file name, or
-/// "--set key"), `what` says what it is ("the case file", "the value"); `root_key` is the key the text is the value of ("" for a whole file; the last component of a
+/// "--set key"), `what` says what it is ("the case file", "the value"); `root_key` is the key the text is the value of
+/// ("" for a whole file; the last component of a
 /// --set path), so that `--set geometry=[...]` may hold a list of any length. Throws InputError.
 YAML::Node load_guarded_yaml(const std::string& text, const std::string& source, const std::string& what,
                              const std::string& root_key = "");
