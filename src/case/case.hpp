@@ -146,10 +146,10 @@ struct Override {
   std::string value;
 };
 
-/// Size limit of a case file (docs/usage.md, "Limits"). The largest case in cases/ is 3 KB, and a case with ten
-/// thousand probes about 0.5 MB; yaml-cpp holds about 100 bytes per byte of flow-style list (tools measured: a 1 MiB
-/// file of numbers parses in about 0.3 s into about 100 MB), so 1 MiB keeps the worst case file under a second and a
-/// few hundred megabytes.
+/// Size limit of a case file (docs/usage.md, "Limits"). The largest case in cases/ is 3 KB, and 1 MiB holds 25 000
+/// probes; yaml-cpp holds over 100 bytes per byte of such a file, and a full 1 MiB of probes is read and checked in
+/// about 2 s and 140 MB (tests/integration/hostile_input.sh measures it), where the 30 MB file of the issue took
+/// 70 s and 4.7 GB.
 constexpr std::size_t case_file_limit = std::size_t{1} << 20;
 
 /// Read and validate a case file, applying overrides first. Throws InputError naming file:line, key and value.
