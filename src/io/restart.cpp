@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "io/csv_writer.hpp"
 
 namespace isph {
@@ -13,11 +14,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Index embedded in a frame file name (frame_000042.h5 -> 42), or -1.
+/// Index embedded in a frame file name (frame_000042.h5 -> 42), or -1: also for an index past 64 bits, which no
+/// run writes (std::stoll would throw std::out_of_range, exit status 1, on a stray file in frames/).
 std::int64_t file_index(const std::string& name, const std::string& prefix) {
   const std::regex pattern(prefix + "_([0-9]+)\\.h5");
   std::smatch m;
-  return std::regex_match(name, m, pattern) ? std::stoll(m[1]) : -1;
+  std::int64_t index = -1;
+  if (!std::regex_match(name, m, pattern) || !parse_int64(m[1], index)) return -1;
+  return index;
 }
 
 }  // namespace

@@ -8,20 +8,12 @@
 # 350 bytes, the domain estimate; before, a long name was echoed in full).
 set -uo pipefail
 isph=$1 work=$2
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
 max_seconds=10 max_kb=300000 max_stderr=400
 failures=0
 
-cat > tiny.yaml <<'EOF'
-name: tiny
-particle_spacing: 0.05
-time: {end: 0.02, output_interval: 0.01}
-geometry:
-  - {type: tank, min: [0, 0], max: [0.5, 0.5]}
-  - {type: fluid_box, min: [0, 0], max: [0.5, 0.25]}
-probes:
-  - {name: p1, position: [0.25, 0.1]}
-EOF
+grep -v "^#" "$here/tiny.yaml" > tiny.yaml  # without its comment, so that line numbers below are the case's
 with() { sed "$1" tiny.yaml; }  # with SED_EXPRESSION: the tiny case, edited
 
 # expect NAME PATTERN ARGS...: `isph ARGS` exits 2 within the limits with stderr matching PATTERN (grep -E).

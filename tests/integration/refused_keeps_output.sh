@@ -8,19 +8,11 @@
 #   refused_keeps_output.sh ISPH WORKDIR
 set -uo pipefail
 isph=$1 work=$2
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
 failures=0
 
-cat > tiny.yaml <<'EOF'
-name: tiny
-particle_spacing: 0.05
-time: {end: 0.02, output_interval: 0.01}
-geometry:
-  - {type: tank, min: [0, 0], max: [0.5, 0.5]}
-  - {type: fluid_box, min: [0, 0], max: [0.5, 0.25]}
-probes:
-  - {name: p1, position: [0.25, 0.1]}
-EOF
+grep -v "^#" "$here/tiny.yaml" > tiny.yaml  # without its comment, so that line numbers below are the case's
 printf 'name: tiny\n---\nname: second\n' > two_documents.yaml
 
 snapshot() {  # snapshot DIR: one line per file and directory, with its checksum
