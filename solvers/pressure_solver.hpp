@@ -30,8 +30,14 @@ struct PpeSolveResult {
 /// Name of a KSP convergence reason (e.g. DIVERGED_ITS).
 std::string converged_reason_name(KSPConvergedReason reason);
 
+/// Whether any -ppe_ option is in PETSc's options database (the command line).
+bool ppe_options_given();
+
 class PressureSolver {
  public:
+  /// Applies the case's settings and then the -ppe_ options, and sets the KSP up once on a small system, so that
+  /// every option PETSc rejects, and every tolerance outside the range of the case key it overrides
+  /// (-ppe_ksp_rtol -1), is refused here with an InputError naming the option: before a run touches its output.
   PressureSolver(MPI_Comm comm, const Case::PressureSolver& options);
   ~PressureSolver();
   PressureSolver(const PressureSolver&) = delete;
@@ -48,6 +54,8 @@ class PressureSolver {
   std::string description() const;
 
  private:
+  void configure(const Case::PressureSolver& options);
+  void set_up_on_small_system();
   void build_matrix(const PpeSystem& sys);
   void build_matrix_coo(const PpeSystem& sys);
   void resize_vectors(const PpeSystem& sys);

@@ -1,6 +1,7 @@
 #pragma once
 // A fully resolved case: every key of the case-file schema (docs/case-files.md) with its value or default.
 // Produced by read_case(), printed at start and saved as out/<name>/config.yaml by case_to_yaml().
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -125,6 +126,7 @@ struct Case {
   struct Domain {
     std::vector<double> min, max;  ///< particles must stay inside; default: geometry bounds plus a margin
     bool given = false;
+    std::string at;                ///< "file:line" of domain.min, for messages
     std::string outside = "stop";  ///< a fluid particle leaving the domain: stop the run, or delete it and go on
   } domain;
 
@@ -146,6 +148,12 @@ struct Override {
   std::string path;
   std::string value;
 };
+
+/// Size limit of a case file (docs/usage.md, "Limits"). The largest case in cases/ is 3 KB, and 1 MiB holds 25 000
+/// probes; yaml-cpp holds over 100 bytes per byte of such a file, and a full 1 MiB of probes is read and checked in
+/// about 2 s and 140 MB (tests/integration/hostile_input.sh measures it), where the 30 MB file of the issue took
+/// 70 s and 4.7 GB.
+constexpr std::size_t case_file_limit = std::size_t{1} << 20;
 
 /// Read and validate a case file, applying overrides first. Throws InputError naming file:line, key and value.
 Case read_case(const std::string& path, const std::vector<Override>& overrides = {});

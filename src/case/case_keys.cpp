@@ -378,6 +378,28 @@ class ValueOf {
   const std::string& path_;
 };
 
+/// Finds one key's range.
+class RangeOf {
+ public:
+  explicit RangeOf(const std::string& path) : path_(path) {}
+  void number(const Key& k, double&, const Allowed& a) {
+    if (full_key(k) == path_ && a.kind == Allowed::Kind::range) found = true, lo = a.lo, hi = a.hi;
+  }
+  void integer(const Key& k, int&, std::int64_t l, std::int64_t h) {
+    if (full_key(k) == path_) found = true, lo = static_cast<double>(l), hi = static_cast<double>(h);
+  }
+  void boolean(const Key&, bool&) {}
+  void choice(const Key&, std::string&, const std::vector<std::string>&) {}
+  template <class T>
+  void fallback(T&, T) {}
+
+  bool found = false;
+  double lo = 0.0, hi = 0.0;
+
+ private:
+  const std::string& path_;
+};
+
 }  // namespace
 
 void read_declared_keys(YamlMapReader& root, Case& c, std::map<std::string, YamlMapReader>& sections) {
@@ -396,6 +418,14 @@ std::vector<DeclaredKey> declared_keys() {
   Case defaults;
   declare_keys(documenter, defaults);
   return documenter.keys;
+}
+
+std::pair<double, double> declared_range(const std::string& path) {
+  RangeOf range(path);
+  Case defaults;
+  declare_keys(range, defaults);
+  ISPH_VERIFY(range.found, "'" << path << "' is not a declared key with a range");
+  return {range.lo, range.hi};
 }
 
 std::string declared_key_value(const Case& c, const std::string& path) {
