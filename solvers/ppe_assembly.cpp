@@ -5,6 +5,7 @@
 #include "boundary/wall_boundary.hpp"
 #include "operators/lattice_sums.hpp"
 #include "operators/sph_operators.hpp"
+#include "solvers/floating_sets.hpp"
 
 namespace isph {
 
@@ -19,24 +20,6 @@ bool has_fluid_neighbour(const ParticleSystem<Dim>& s, std::size_t w) {
     if (is_fluid(p.kind[s.neighbours().index[k]])) return true;
   return false;
 }
-
-/// Union-find over local rows, to find the connected sets of rows that hold no Dirichlet row.
-class RowSets {
- public:
-  explicit RowSets(PetscInt n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  PetscInt find(PetscInt r) {
-    while (parent_[r] != r) r = parent_[r] = parent_[parent_[r]];
-    return r;
-  }
-  void join(PetscInt a, PetscInt b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);  // the smallest row represents its set
-  }
-
- private:
-  std::vector<PetscInt> parent_;
-};
 
 }  // namespace
 
@@ -161,41 +144,8 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
     sys.rhs[r] = b;
   }
 
-  // Connected sets of rows without a Dirichlet row: pin the first row of each to its present pressure.
-  RowSets sets(n_rows);
-  for (PetscInt r = 0; r < n_rows; ++r) {
-    for (PetscInt k = sys.row_ptr[r] + 1; k < sys.row_ptr[r + 1]; ++k) {
-      const PetscInt c = sys.col[k] - sys.row_start;
-      if (c >= 0 && c < n_rows) sets.join(r, c);
-    }
-  }
-  std::vector<char> set_anchored(n_rows, 0);
-  for (PetscInt r = 0; r < n_rows; ++r)
-    if (anchored[r]) set_anchored[sets.find(r)] = 1;
-  // A floating set's equations are compatible only if its sources balance: the discrete divergence of u* sums
-  // to the boundary flux only up to round-off and particle disorder. Remove the mean source of its fluid rows
-  // (the left null vector of the fluid-fluid block, which is symmetric, is the constant), so that pinning a row
-  // below does not collect the whole imbalance into that one particle.
-  std::vector<double> source_sum(n_rows, 0.0), fluid_rows(n_rows, 0.0);
-  for (PetscInt r = 0; r < n_rows; ++r) {
-    const PetscInt root = sets.find(r);
-    if (set_anchored[root] || !is_fluid(p.kind[sys.particle[r]])) continue;
-    source_sum[root] += sys.rhs[r];
-    fluid_rows[root] += 1.0;
-  }
-  for (PetscInt r = 0; r < n_rows; ++r) {
-    const PetscInt root = sets.find(r);
-    if (!set_anchored[root] && is_fluid(p.kind[sys.particle[r]])) sys.rhs[r] -= source_sum[root] / fluid_rows[root];
-  }
-  sys.n_pinned = 0;
-  for (PetscInt r = 0; r < n_rows; ++r) {
-    if (sets.find(r) != r || set_anchored[r]) continue;
-    // Row r is the first of a set with no Dirichlet row: keep only its diagonal.
-    const PetscInt d = sys.row_ptr[r];
-    for (PetscInt k = d + 1; k < sys.row_ptr[r + 1]; ++k) sys.val[k] = 0.0;
-    sys.rhs[r] = sys.val[d] * p.pressure[sys.particle[r]];
-    ++sys.n_pinned;
-  }
+  // Connected sets of rows without a Dirichlet row, over all ranks: remove their mean source, pin their first row.
+  pin_floating_sets(s, anchored, sys);
 }
 
 template void number_ppe_rows<2>(const ParticleSystem<2>&, PpeSystem&);

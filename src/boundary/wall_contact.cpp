@@ -7,6 +7,8 @@ std::int64_t enforce_wall_contact(ParticleSystem<Dim>& s, const WallMotion<Dim>&
   auto& p = s.particles;
   const auto n = static_cast<std::int64_t>(s.n_owned());
   const double half = 0.5 * s.dx, reach2 = 0.75 * 0.75 * s.dx * s.dx;
+  // Walls were just moved to their positions at the end of the step: their ghost copies must follow.
+  s.halo().update_positions(p.position, s.n_owned());
   std::int64_t n_moved = 0;
 #pragma omp parallel for schedule(static) reduction(+ : n_moved)
   for (std::int64_t i = 0; i < n; ++i) {
