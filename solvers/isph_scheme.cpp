@@ -104,12 +104,15 @@ void IsphScheme<Dim>::compute_ppe_sources(double dt) {
   for (std::int64_t i = 0; i < n; ++i) {
     if (!is_fluid(p.kind[i])) continue;
     if (p.free_surface[i]) {
-      // p = 0 holds on the free surface, `depth` above the particle's centre along its outward normal n, so the
-      // particle carries the pressure continued from there with its own pressure gradient of the last step:
-      // p = depth grad p . (-n). In still water that is rho0 g depth, which removes the first-order offset of
-      // p = 0 on the centres; in free fall it is 0. Tension is not held.
+      // p = 0 holds on the free surface, `depth` above the particle's centre. The surface is an isobar, so the
+      // pressure gradient is normal to it and the particle carries p = depth |grad p|, with its own pressure
+      // gradient of the last step. In still water that is rho0 g depth, which removes the first-order offset of
+      // p = 0 on the centres; in free fall it is 0. (The estimated normal n only decides the sign: a gradient
+      // pointing out of the fluid would be tension, which a free surface does not hold. Using |grad p| rather
+      // than grad p . (-n) keeps the value free of the normal's error where walls tilt it.)
       const Vec<Dim>& normal = surface_.normal[i];
-      ppe_input_.dirichlet[i] = depth * std::max(0.0, -p.pressure_gradient[i].dot(normal));
+      const Vec<Dim>& gradient = p.pressure_gradient[i];
+      ppe_input_.dirichlet[i] = gradient.dot(normal) < 0.0 ? depth * gradient.norm() : 0.0;
     } else if (alpha > 0.0 && !surface_.near_surface[i]) {
       // Density invariance (Asai et al. 2012): a particle whose full support holds more (less) volume than the
       // lattice is compressed (expanded); the source pushes a fraction alpha of that error out per step.

@@ -92,7 +92,7 @@ struct Case {
     /// Steps one BoomerAMG hierarchy serves before it is rebuilt (1: every step); see PressureSolver.
     int reuse_preconditioner = 5;
     /// alpha of the density-invariance source alpha rho0 (C_i / C0 - 1) / dt^2 (Asai et al. 2012)
-    double density_relaxation = 0.0;
+    double density_relaxation = 0.05;
   } pressure_solver;
 
   struct Collision {
@@ -102,7 +102,7 @@ struct Case {
   } collision;
 
   struct Shifting {
-    bool enabled = false;
+    bool enabled = true;
     double coefficient = 2.0;         ///< A in D = A h |u| dt
     double max_shift = 0.1;           ///< cap on a shift per step, in units of dx
     double tensile_correction = 0.2;  ///< R of Lind et al.'s tensile term (0 disables)

@@ -25,11 +25,11 @@ isph_run_test(hydrostatic_isph hydrostatic cases/hydrostatic.yaml
               ARGS --set time.end=1.0 --set time.output_interval=0.25
               CHECK_ARGS 0.5 LABELS validation)
 
-# The 3D hydrostatic tank, coarse (4000 fluid particles): the 3D code path end to end. At dx = 10 mm the known
-# first-order offset of p = 0 on the top row dominates, so the check is that the error is exactly that offset.
-isph_run_test(hydrostatic_3d_isph hydrostatic_offset cases/hydrostatic_3d.yaml
+# The 3D hydrostatic tank, coarse (4000 fluid particles): the 3D code path end to end, with the same 0.2% pressure
+# tolerance as in 2D.
+isph_run_test(hydrostatic_3d_isph hydrostatic cases/hydrostatic_3d.yaml
               ARGS --set time.end=0.3 "--set" "geometry.0.max=[0.2, 0.1, 0.25]" "--set" "geometry.1.max=[0.2, 0.1, 0.2]"
-              CHECK_ARGS "0.2 0.01" LABELS validation)
+              CHECK_ARGS "0.2" LABELS validation)
 
 # Coarse dam break (dx = 20 mm) to t = 0.6 s: particle count conserved, no particle leaves the tank, every PPE
 # solve converged (a diverged solve ends the run with status 1), the front advances monotonically to the wall.

@@ -65,7 +65,7 @@ def check_schema(directory):
 
 def at_rest(directory, depth):
     """The last frame, the relative L2 error of its fluid pressure against rho g (H - y) (y the vertical, last
-    axis) and the largest fluid speed."""
+    axis; H the still-water level, half a spacing above the top particle row) and the largest fluid speed."""
     last = isph_io.load_frame(frames(directory)[-1])
     fluid = last["kind"] == 0
     p = last["pressure"][fluid]
@@ -77,25 +77,13 @@ def at_rest(directory, depth):
 def check_hydrostatic(directory, depth):
     last, l2, speed = at_rest(directory, depth)
     print(f"t = {last['time']}: relative L2 pressure error {l2:.3e}, max speed {speed:.3e} m/s")
-    # 1%: the issue's acceptance tolerance. With p = 0 on the top particle row the scheme's known first-order
-    # error is rho g dx/2, a relative L2 error of (dx/2) sqrt(3)/H (0.87% for dx = 5 mm, H = 0.5 m).
-    if not l2 < 0.01:
-        fail(f"hydrostatic pressure error {l2:.3e} >= 1%")
+    # 0.2%: the ISPH-core issue's target, in 2D and 3D. The surface particles carry the pressure of their depth
+    # below the free surface (free_surface.surface_offset), so the first-order offset rho g dx/2 of p = 0 on the
+    # top row (0.87% at dx = 5 mm, H = 0.5 m, which the old 1% tolerance let through) is gone; measured 1e-5
+    # (2D, 1 s) and 1e-8 (3D, coarse). Putting p = 0 back on the particle centres fails this check.
+    if not l2 < 2e-3:
+        fail(f"hydrostatic pressure error {l2:.3e} >= 0.2%")
     # A fluid at rest must stay at rest: a small fraction (1e-3) of the wave speed sqrt(g H).
-    if not speed < 1e-3 * np.sqrt(G * depth):
-        fail(f"max speed {speed:.3e} >= 1e-3 sqrt(g H)")
-
-
-def check_hydrostatic_offset(directory, depth, dx):
-    """p = 0 on the top particle row puts the pressure rho g dx/2 below hydrostatic everywhere (docs/theory.md):
-    the relative L2 error must be that offset, (dx/2) sqrt(3)/H for a linear profile, and nothing more."""
-    last, l2, speed = at_rest(directory, depth)
-    offset = 0.5 * dx * np.sqrt(3.0) / depth
-    print(f"dimension {last['dimension']}: relative L2 error {l2:.4e}, first-order offset {offset:.4e}, "
-          f"max speed {speed:.3e} m/s")
-    # 2% of the offset: the offset formula holds exactly for a column of equal rows; the rest is solver tolerance.
-    if not abs(l2 - offset) < 0.02 * offset:
-        fail(f"L2 error {l2:.4e} differs from the expected first-order offset {offset:.4e} by more than 2%")
     if not speed < 1e-3 * np.sqrt(G * depth):
         fail(f"max speed {speed:.3e} >= 1e-3 sqrt(g H)")
 
@@ -172,9 +160,6 @@ if __name__ == "__main__":
     elif what == "hydrostatic":
         check_schema(directory)
         check_hydrostatic(directory, float(sys.argv[3]))
-    elif what == "hydrostatic_offset":
-        check_schema(directory)
-        check_hydrostatic_offset(directory, float(sys.argv[3]), float(sys.argv[4]))
     elif what == "dam_break":
         check_schema(directory)
         check_dam_break(directory, float(sys.argv[3]))

@@ -47,11 +47,14 @@ def check_standing_wave(directory):
     if t[-1] < standing_wave.PERIODS * T0:
         fail(f"the run ends at {t[-1]} s, before {standing_wave.PERIODS} linear periods ({3 * T0:.3f} s)")
     T = standing_wave.fitted_period(t[window], e[window])
-    error = T / T0 - 1.0
-    print(f"standing wave: period {T:.4f} s at the gauge x0, linear theory {T0:.4f} s ({100 * error:+.2f}%)")
-    # 2%: the validation issue's acceptance tolerance for the period against linear theory.
+    T2 = standing_wave.second_order_period()
+    error = T / T2 - 1.0
+    print(f"standing wave: period {T:.4f} s at the gauge x0, linear theory {T0:.4f} s ({100 * (T / T0 - 1):+.2f}%), "
+          f"second-order theory {T2:.4f} s ({100 * error:+.2f}%)")
+    # 2%: the validation issue's acceptance tolerance for the period, against the second-order period of this
+    # amplitude (ka = 0.31 lengthens it by 1.24% over linear theory, which the 2% against linear theory hid).
     if not abs(error) < 0.02:
-        fail(f"period {T:.4f} s differs from linear theory {T0:.4f} s by {100 * error:+.2f}% (>= 2%)")
+        fail(f"period {T:.4f} s differs from second-order theory {T2:.4f} s by {100 * error:+.2f}% (>= 2%)")
 
 
 def check_hydrostatic(directory, depth):

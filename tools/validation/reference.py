@@ -38,6 +38,16 @@ def standing_wave_period(g, k, depth):
     return 2.0 * np.pi / np.sqrt(g * k * np.tanh(k * depth))
 
 
+def standing_wave_period_second_order(g, k, depth, amplitude):
+    """Period of a standing wave of amplitude a to second order in ka (Tadjbakhsh & Keller 1960, J. Fluid Mech.
+    9:442): omega = omega0 [1 + (ka)^2 (9 s^-4 - 12 s^-2 - 3 - 2 s^2) / 64], s = tanh(k H). In deep water the
+    correction is -(ka)^2 / 8: a finite standing wave is slower than the linear one (+1.24% in period for
+    ka = 0.1 pi, the case's amplitude)."""
+    s = np.tanh(k * depth)
+    correction = (k * amplitude) ** 2 * (9.0 / s ** 4 - 12.0 / s ** 2 - 3.0 - 2.0 * s ** 2) / 64.0
+    return standing_wave_period(g, k, depth) / (1.0 + correction)
+
+
 def viscous_decay(t, nu, k):
     """Amplitude factor exp(-2 nu k^2 t) of a standing wave in a viscous fluid (Lamb section 348)."""
     return np.exp(-2.0 * nu * k ** 2 * np.asarray(t, dtype=float))

@@ -17,6 +17,12 @@ def linear_period():
     return reference.standing_wave_period(G, K, DEPTH)
 
 
+def second_order_period():
+    """The period to second order in the amplitude (reference.standing_wave_period_second_order): the reference
+    for a wave of amplitude 0.1 m, whose finite height alone lengthens the period by 1.24%."""
+    return reference.standing_wave_period_second_order(G, K, DEPTH, AMPLITUDE)
+
+
 def linear_signal(t):
     """Linear theory at x = 0: A cos(omega t) exp(-2 nu k^2 t)."""
     omega = 2.0 * np.pi / linear_period()
