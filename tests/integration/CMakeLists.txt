@@ -37,6 +37,10 @@ isph_run_test(dam_break_isph_short dam_break cases/dam_break.yaml
               ARGS --set particle_spacing=0.02 --set time.end=0.6 --set time.output_interval=0.02
               CHECK_ARGS "1.61 0.02" LABELS validation)
 
+# An inviscid block falling freely beside a vertical wall (face at x = 0): every column falls at g within 1% and
+# no particle goes behind the wall face (walls add no tangential force and push back).
+isph_run_test(fall_beside_wall fall tests/integration/fall_beside_wall.yaml CHECK_ARGS "0.0" LABELS validation)
+
 # Particles that leave the domain with domain.outside: delete (tests/integration/jet_delete.yaml): counted, never
 # renumbered, walls untouched, and the PPE solver's options kept when its number of unknowns changes.
 isph_run_test(deletion deletion tests/integration/jet_delete.yaml ARGS -ppe_ksp_view LABELS robustness)

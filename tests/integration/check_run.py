@@ -3,6 +3,7 @@
 
   check_run.py hydrostatic DIR H       pressure vs rho g (H - y) and particles at rest (last frame)
   check_run.py dam_break DIR X_WALL     particle count conserved, nothing leaves the tank, the front advances
+  check_run.py fall DIR X_FACE          a block beside a wall falls at g in every column, none behind the face
   check_run.py schema DIR               every output file exists and frames have the documented datasets
   check_run.py deletion DIR             particles leaving the domain are deleted and counted, nothing else is lost
 
@@ -88,6 +89,26 @@ def check_hydrostatic(directory, depth):
         fail(f"max speed {speed:.3e} >= 1e-3 sqrt(g H)")
 
 
+def check_fall(directory, wall_face):
+    """A block falling freely beside a vertical wall at x = wall_face (fluid on the +x side): by the last frame
+    every fluid column has fallen at g and no particle lies behind the wall face."""
+    last = isph_io.load_frame(frames(directory)[-1])
+    fluid = last["kind"] == 0
+    x, v, t = last["position"][fluid, 0], last["velocity"][fluid, -1], last["time"]
+    dx = isph_io.config_number(directory, "particle_spacing")
+    column = np.floor((x - wall_face) / dx).astype(int)
+    for c in range(4):
+        ratio = v[column == c].mean() / (-G * t)
+        print(f"column {c} from the wall: mean vertical velocity {ratio:.4f} g t")
+        # 1%: the ISPH-core issue's target for the first column (0.75 g with the per-pair wall ghost). Free fall
+        # has no pressure, so what remains is the pressure the walls and the surface values leave (measured 0.02%
+        # next to the wall, 0.1% two columns away).
+        if not abs(ratio - 1.0) < 0.01:
+            fail(f"column {c} falls at {ratio:.4f} g, not g within 1%")
+    if not x.min() >= wall_face:
+        fail(f"a particle lies {wall_face - x.min():.2e} m behind the wall face")
+
+
 def check_dam_break(directory, x_wall):
     files = frames(directory)
     dx = float(sys.argv[4]) if len(sys.argv) > 4 else 0.02
@@ -160,6 +181,9 @@ if __name__ == "__main__":
     elif what == "hydrostatic":
         check_schema(directory)
         check_hydrostatic(directory, float(sys.argv[3]))
+    elif what == "fall":
+        check_schema(directory)
+        check_fall(directory, float(sys.argv[3]))
     elif what == "dam_break":
         check_schema(directory)
         check_dam_break(directory, float(sys.argv[3]))
