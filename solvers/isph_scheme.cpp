@@ -28,7 +28,9 @@ IsphScheme<Dim>::IsphScheme(const Case& c, ParticleSystem<Dim>& system, StageLog
               log.add("advance", "isphAdvance"),
               log.add("shift", "isphShift")},
       solver_(system.comm.comm(), c.pressure_solver),
-      lattice_kernel_sum_(lattice_kernel_sum(system.kernel, system.dx)) {}
+      lattice_kernel_sum_(lattice_kernel_sum(system.kernel, system.dx)) {
+  ppe_input_.laplacian_scale = 1.0 / lattice_laplacian_factor(system.kernel, system.dx);
+}
 
 template <int Dim>
 double IsphScheme<Dim>::time_step() const {
@@ -65,6 +67,9 @@ void IsphScheme<Dim>::predict(double t, double dt) {
   auto& u_star = ppe_input_.u_star;
   u_star.resize(p.size());
   const double eta2 = laplacian_eta2(s_.kernel.h());
+  // The Morris term (1-7) divided by the Laplacian's lattice factor c: exact for a quadratic velocity on the
+  // lattice (a channel flow), where (1-7) alone gives c nu lap(u), 3.7% too little viscosity for Wendland C2.
+  const double nu = s_.nu * ppe_input_.laplacian_scale;
   const Vec<Dim> force = s_.gravity + s_.body_force;
 
 #pragma omp parallel for schedule(static)
@@ -81,7 +86,7 @@ void IsphScheme<Dim>::predict(double t, double dt) {
       for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
         const std::int32_t j = s_.neighbours().index[k];
         const PairGeometry<Dim> pair(s_.kernel, p.position[i], p.position[j]);
-        viscous += viscous_term_pair(pair, s_.nu, s_.volume(j), eta2, u_visc_[i], u_visc_[j]);
+        viscous += viscous_term_pair(pair, nu, s_.volume(j), eta2, u_visc_[i], u_visc_[j]);
       }
     }
     u_star[i] = p.velocity[i] + dt * (viscous + force);

@@ -135,7 +135,7 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
         const std::int32_t j = nb.index[k];
         const PairGeometry<Dim> pair(s.kernel, xi, p.position[j]);
         const double vj = s.volume(j);
-        const double w = -2.0 * vj * pair.laplacian_factor(eta2);
+        const double w = -2.0 * in.laplacian_scale * vj * pair.laplacian_factor(eta2);
         diag += w;
         if (surface) continue;
         div_u += vj * (in.u_star[j] - in.u_star[i]).dot(pair.grad);

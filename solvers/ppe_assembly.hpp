@@ -7,6 +7,10 @@
 //
 //   interior fluid particle i:
 //       sum_j w_ij (p_i - p_j) = -(rho0/dt) div(u*)_i + m_i . G + s_i                      (1-6, 1-8, 1-9)
+//       with w_ij = -2 V_j F_ij / c, the Laplacian (1-8) divided by its lattice factor c (0.963 for Wendland C2
+//       at h = 1.3 dx), so that it is exact for a quadratic on the lattice (the plain (1-8) makes the dynamic
+//       pressure 1/c too large). The divergence (1-9) is the plain one: its kernel-gradient-corrected form was
+//       measured and not adopted (docs/theory.md, "Why these choices")
 //       over fluid and wall neighbours j; a surface neighbour's pressure is its known Dirichlet value (moved to
 //       the right-hand side), every other neighbour's is an unknown
 //   surface fluid particle:  d_i p_i = d_i p_D,i   (a Dirichlet row scaled like its neighbours', d_i = sum_j w_ij)
@@ -67,6 +71,7 @@ struct PpeInput {
   std::vector<Vec<Dim>> wall_normal;        ///< every particle: the wall normal now (fluid: unused)
   std::vector<double> dirichlet;            ///< every particle: the pressure of a surface particle's row
   std::vector<double> source;               ///< owned particles: s_i, the density-invariance source (or 0)
+  double laplacian_scale = 1.0;             ///< 1/c, c the lattice factor of (1-8) (lattice_sums.hpp)
 };
 
 /// Number the rows (owned fluid particles, then owned wet walls) and fill `sys.row_of` for owned and ghosts.

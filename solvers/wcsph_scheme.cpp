@@ -5,6 +5,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "operators/lattice_sums.hpp"
 #include "operators/sph_operators.hpp"
 #include "operators/viscous_term.hpp"
 #include "solvers/time_step.hpp"
@@ -96,7 +97,8 @@ void WcsphScheme<Dim>::rates(std::vector<double>& drho, std::vector<Vec<Dim>>& d
   const double eta2 = laplacian_eta2(h);
   const double alpha = case_.wcsph.artificial_viscosity;
   const double delta = case_.wcsph.density_diffusion ? case_.wcsph.density_diffusion_coefficient : 0.0;
-  const double nu = case_.wcsph.laminar_viscosity ? s_.nu : 0.0;
+  // The Morris term divided by the Laplacian's lattice factor, as in the ISPH predictor (exact on the lattice).
+  const double nu = case_.wcsph.laminar_viscosity ? s_.nu / lattice_laplacian_factor(s_.kernel, s_.dx) : 0.0;
   const double c0 = eos_.sound_speed();
   const Vec<Dim> force = s_.gravity + s_.body_force;
   extrapolate_wall_velocity(s_, motion_, u_visc_);

@@ -106,6 +106,8 @@ PpeSystem assemble(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_
   in.wall_normal = s.particles.wall_normal;
   in.dirichlet.assign(s.particles.size(), s.rho0 * std::abs(s.gravity[Dim - 1]) * surface_depth(s));
   in.source.assign(s.n_owned(), 0.0);
+  // The plain Laplacian (1-8), whose lattice values the checks below know (the scheme divides it by its lattice
+  // factor, laplacian_scale = 1/c; the structure checked here is the same).
   PpeSystem sys;
   isph::number_ppe_rows(s, sys);
   isph::assemble_ppe(s, in, dt, sys);

@@ -1,6 +1,7 @@
-# A jet leaving an open tank (tests/integration/CMakeLists.txt, test "deletion"): water 0.1 m deep in a tank
-# 0.2 m wide and 0.35 m high with an open top, thrown upwards at 4 m/s, in a domain whose top (y = 0.4 m) it
-# crosses. With domain.outside: delete, the particles that leave are deleted, so the number of PPE unknowns
+# A jet leaving an open tank (tests/integration/CMakeLists.txt, test "deletion"): a slab of water 0.1 m thick,
+# 0.15 m above the floor of a tank 0.2 m wide and 0.35 m high with an open top, thrown upwards at 4 m/s, in a
+# domain whose top (y = 0.4 m) it crosses. (The slab starts clear of the floor: water resting on the floor and
+# thrown upwards is held there by the tension of the incompressible PPE, as it would be without cavitation.) With domain.outside: delete, the particles that leave are deleted, so the number of PPE unknowns
 # shrinks during the run (the PressureSolver's change-of-size path).
 name: jet_delete
 dimension: 2
@@ -18,8 +19,8 @@ geometry:
     max: [0.2, 0.35]
     open_top: true
   - type: fluid_box
-    min: [0.0, 0.0]
-    max: [0.2, 0.1]
+    min: [0.0, 0.15]
+    max: [0.2, 0.25]
     velocity: [0.0, 4.0]
 probes:
   - name: bottom
