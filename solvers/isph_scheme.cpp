@@ -28,7 +28,9 @@ IsphScheme<Dim>::IsphScheme(const Case& c, ParticleSystem<Dim>& system, StageLog
               log.add("advance", "isphAdvance"),
               log.add("shift", "isphShift")},
       solver_(system.comm.comm(), c.pressure_solver),
-      lattice_kernel_sum_(lattice_kernel_sum(system.kernel, system.dx)) {}
+      lattice_kernel_sum_(lattice_kernel_sum(system.kernel, system.dx)) {
+  ppe_input_.laplacian_scale = 1.0 / lattice_laplacian_factor(system.kernel, system.dx);
+}
 
 template <int Dim>
 double IsphScheme<Dim>::time_step() const {
@@ -65,6 +67,9 @@ void IsphScheme<Dim>::predict(double t, double dt) {
   auto& u_star = ppe_input_.u_star;
   u_star.resize(p.size());
   const double eta2 = laplacian_eta2(s_.kernel.h());
+  // The Morris term (1-7) divided by the Laplacian's lattice factor c: exact for a quadratic velocity on the
+  // lattice (a channel flow), where (1-7) alone gives c nu lap(u), 3.7% too little viscosity for Wendland C2.
+  const double nu = s_.nu * ppe_input_.laplacian_scale;
   const Vec<Dim> force = s_.gravity + s_.body_force;
 
 #pragma omp parallel for schedule(static)
@@ -81,7 +86,7 @@ void IsphScheme<Dim>::predict(double t, double dt) {
       for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
         const std::int32_t j = s_.neighbours().index[k];
         const PairGeometry<Dim> pair(s_.kernel, p.position[i], p.position[j]);
-        viscous += viscous_term_pair(pair, s_.nu, s_.volume(j), eta2, u_visc_[i], u_visc_[j]);
+        viscous += viscous_term_pair(pair, nu, s_.volume(j), eta2, u_visc_[i], u_visc_[j]);
       }
     }
     u_star[i] = p.velocity[i] + dt * (viscous + force);
@@ -104,12 +109,15 @@ void IsphScheme<Dim>::compute_ppe_sources(double dt) {
   for (std::int64_t i = 0; i < n; ++i) {
     if (!is_fluid(p.kind[i])) continue;
     if (p.free_surface[i]) {
-      // p = 0 holds on the free surface, `depth` above the particle's centre along its outward normal n, so the
-      // particle carries the pressure continued from there with its own pressure gradient of the last step:
-      // p = depth grad p . (-n). In still water that is rho0 g depth, which removes the first-order offset of
-      // p = 0 on the centres; in free fall it is 0. Tension is not held.
+      // p = 0 holds on the free surface, `depth` above the particle's centre. The surface is an isobar, so the
+      // pressure gradient is normal to it and the particle carries p = depth |grad p|, with its own pressure
+      // gradient of the last step. In still water that is rho0 g depth, which removes the first-order offset of
+      // p = 0 on the centres; in free fall it is 0. (The estimated normal n only decides the sign: a gradient
+      // pointing out of the fluid would be tension, which a free surface does not hold. Using |grad p| rather
+      // than grad p . (-n) keeps the value free of the normal's error where walls tilt it.)
       const Vec<Dim>& normal = surface_.normal[i];
-      ppe_input_.dirichlet[i] = depth * std::max(0.0, -p.pressure_gradient[i].dot(normal));
+      const Vec<Dim>& gradient = p.pressure_gradient[i];
+      ppe_input_.dirichlet[i] = gradient.dot(normal) < 0.0 ? depth * gradient.norm() : 0.0;
     } else if (alpha > 0.0 && !surface_.near_surface[i]) {
       // Density invariance (Asai et al. 2012): a particle whose full support holds more (less) volume than the
       // lattice is compressed (expanded); the source pushes a fraction alpha of that error out per step.

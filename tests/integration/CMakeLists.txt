@@ -25,17 +25,21 @@ isph_run_test(hydrostatic_isph hydrostatic cases/hydrostatic.yaml
               ARGS --set time.end=1.0 --set time.output_interval=0.25
               CHECK_ARGS 0.5 LABELS validation)
 
-# The 3D hydrostatic tank, coarse (4000 fluid particles): the 3D code path end to end. At dx = 10 mm the known
-# first-order offset of p = 0 on the top row dominates, so the check is that the error is exactly that offset.
-isph_run_test(hydrostatic_3d_isph hydrostatic_offset cases/hydrostatic_3d.yaml
+# The 3D hydrostatic tank, coarse (4000 fluid particles): the 3D code path end to end, with the same 0.2% pressure
+# tolerance as in 2D.
+isph_run_test(hydrostatic_3d_isph hydrostatic cases/hydrostatic_3d.yaml
               ARGS --set time.end=0.3 "--set" "geometry.0.max=[0.2, 0.1, 0.25]" "--set" "geometry.1.max=[0.2, 0.1, 0.2]"
-              CHECK_ARGS "0.2 0.01" LABELS validation)
+              CHECK_ARGS "0.2" LABELS validation)
 
 # Coarse dam break (dx = 20 mm) to t = 0.6 s: particle count conserved, no particle leaves the tank, every PPE
 # solve converged (a diverged solve ends the run with status 1), the front advances monotonically to the wall.
 isph_run_test(dam_break_isph_short dam_break cases/dam_break.yaml
               ARGS --set particle_spacing=0.02 --set time.end=0.6 --set time.output_interval=0.02
               CHECK_ARGS "1.61 0.02" LABELS validation)
+
+# An inviscid block falling freely beside a vertical wall (face at x = 0): every column falls at g within 1% and
+# no particle goes behind the wall face (walls add no tangential force and push back).
+isph_run_test(fall_beside_wall fall tests/integration/fall_beside_wall.yaml CHECK_ARGS "0.0" LABELS validation)
 
 # Particles that leave the domain with domain.outside: delete (tests/integration/jet_delete.yaml): counted, never
 # renumbered, walls untouched, and the PPE solver's options kept when its number of unknowns changes.
