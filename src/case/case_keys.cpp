@@ -26,7 +26,7 @@ struct Allowed {
   Kind kind = Kind::any;
   double lo = 0.0, hi = 0.0;
   bool required = false;
-  std::string note;  ///< what the boundary value means, for the message (e.g. "0 means no cap")
+  std::string note;   ///< what the boundary value means, for the message (e.g. "0 means no cap")
   std::string shown;  ///< the docs' text for a range whose bound depends on another key ("[0, `dimension`]")
 
   static Allowed positive() { return make(Kind::positive); }
@@ -140,14 +140,13 @@ void declare_keys(V& v, Case& c) {
             "Threshold on div(r) for stage 1. The defaults are the values Lee et al. (2008) propose.",
             "`1.5` (2D), `2.4` (3D)"},
            c.free_surface.threshold, threshold_range(c.dimension));
-  v.boolean({"free_surface", "scan",
-             "Whether to run the umbrella scan of Marrone et al. (2010) after the div(r) test."},
-            c.free_surface.scan);
+  v.boolean(
+      {"free_surface", "scan", "Whether to run the umbrella scan of Marrone et al. (2010) after the div(r) test."},
+      c.free_surface.scan);
 
   v.number({"pressure_solver", "rtol", "Relative tolerance of the KSP (PETSc `rtol`)."}, c.pressure_solver.rtol,
            Allowed::range(1e-15, 0.1));
-  v.number({"pressure_solver", "atol",
-            "Absolute tolerance of the KSP (PETSc `atol`). The default makes it inactive."},
+  v.number({"pressure_solver", "atol", "Absolute tolerance of the KSP (PETSc `atol`). The default makes it inactive."},
            c.pressure_solver.atol, Allowed::non_negative());
   v.integer({"pressure_solver", "max_iterations", "Maximum number of KSP iterations (PETSc `max_it`)."},
             c.pressure_solver.max_iterations, 1, 1000000);
@@ -176,9 +175,9 @@ void declare_keys(V& v, Case& c) {
              "Whether to include the laminar viscous term with `fluid.viscosity`. The viscous time-step limit "
              "applies either way."},
             c.wcsph.laminar_viscosity);
-  v.boolean({"wcsph", "density_diffusion",
-             "Whether to add the delta-SPH density diffusion term to the continuity equation."},
-            c.wcsph.density_diffusion);
+  v.boolean(
+      {"wcsph", "density_diffusion", "Whether to add the delta-SPH density diffusion term to the continuity equation."},
+      c.wcsph.density_diffusion);
   v.number({"wcsph", "density_diffusion_coefficient", "delta of delta-SPH."}, c.wcsph.density_diffusion_coefficient,
            Allowed::range(0.0, 1.0));
   v.number({"wcsph", "acoustic_cfl", "C_c in dt <= C_c h / (c0 + max\\|u\\|)."}, c.wcsph.acoustic_cfl,
@@ -194,12 +193,10 @@ void declare_keys(V& v, Case& c) {
            Allowed::range(0.0, 1.0));
 
   v.boolean({"shifting", "enabled", "Whether to shift particles (ISPH only)."}, c.shifting.enabled);
-  v.number({"shifting", "coefficient", "A in D = A h \\|u\\| dt."}, c.shifting.coefficient,
-           Allowed::range(0.0, 100.0));
+  v.number({"shifting", "coefficient", "A in D = A h \\|u\\| dt."}, c.shifting.coefficient, Allowed::range(0.0, 100.0));
   v.number({"shifting", "max_shift", "Cap on the shift of one particle in one step, in units of dx."},
            c.shifting.max_shift, Allowed::range(0.0, 0.5));
-  v.number({"shifting", "tensile_correction",
-            "R of Lind et al.'s tensile-instability term. 0 disables the term."},
+  v.number({"shifting", "tensile_correction", "R of Lind et al.'s tensile-instability term. 0 disables the term."},
            c.shifting.tensile_correction, Allowed::range(0.0, 1.0));
 
   v.integer({"neighbours", "reorder_interval",
@@ -241,7 +238,8 @@ class Reader {
         if (!(v > 0.0)) r.fail(k.name, "value " + shown + " must be positive");
         break;
       case Allowed::Kind::non_negative:
-        if (v < 0.0) r.fail(k.name, "value " + shown + " must not be negative" + (a.note.empty() ? "" : " (" + a.note + ")"));
+        if (v < 0.0)
+          r.fail(k.name, "value " + shown + " must not be negative" + (a.note.empty() ? "" : " (" + a.note + ")"));
         break;
       case Allowed::Kind::range:
         if (!(v >= a.lo && v <= a.hi))
@@ -313,8 +311,8 @@ class Documenter {
     add(k, "number", a.required ? "**required**" : "`" + format_number(value) + "`", allowed_text(a), other);
   }
   void integer(const Key& k, int& value, std::int64_t lo, std::int64_t hi) {
-    const std::string range = hi == int_max ? ">= " + std::to_string(lo)
-                                            : "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    const std::string range =
+        hi == int_max ? ">= " + std::to_string(lo) : "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     add(k, "integer", "`" + std::to_string(value) + "`", range, std::to_string(value == hi ? lo : value + 1));
   }
   void boolean(const Key& k, bool& value) {
