@@ -23,6 +23,7 @@
 #include "io/run_state.hpp"
 #include "isph/version.hpp"
 #include "solvers/isph_scheme.hpp"
+#include "solvers/riemann_scheme.hpp"
 #include "solvers/time_step.hpp"
 #include "solvers/wcsph_scheme.hpp"
 #include "system/particle_checks.hpp"
@@ -49,6 +50,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 template <int Dim>
 std::unique_ptr<Scheme<Dim>> make_scheme(const Case& c, ParticleSystem<Dim>& system, StageLog& log) {
   if (c.scheme == "wcsph") return std::make_unique<WcsphScheme<Dim>>(c, system, log);
+  if (c.scheme == "riemann") return std::make_unique<RiemannScheme<Dim>>(c, system, log);
   return std::make_unique<IsphScheme<Dim>>(c, system, log);
 }
 

@@ -79,6 +79,12 @@ isph_add_test(test_case_reader SOURCES test_case_reader.cpp LABELS unit)
 isph_add_test(test_case_keys SOURCES test_case_keys.cpp LABELS unit)
 target_compile_definitions(test_case_keys PRIVATE ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 isph_add_test(test_motion SOURCES test_motion.cpp LABELS unit)
+# Riemann-SPH: the pair solver against the exact Riemann solution (unit) and the conservation properties of the
+# scheme on an isolated patch; the energy balance is an observed order under dt refinement ([convergence]).
+# One OpenMP thread: the patch has 400 particles, and on a shared machine threads only wait for each other.
+isph_add_test(test_riemann SOURCES test_riemann.cpp LABELS unit ARGS "~[convergence]" ENVIRONMENT OMP_NUM_THREADS=1)
+isph_register_test(test_riemann_convergence TARGET test_riemann LABELS convergence ARGS "[convergence]"
+                   ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The C++ style of .clang-format (tools/format applies it): CI fails on a file that drifts from it.
 find_program(ISPH_CLANG_FORMAT clang-format)

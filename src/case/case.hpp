@@ -46,7 +46,7 @@ struct Case {
   std::string source;  ///< path of the case file
   std::string name;
   int dimension = 2;
-  std::string scheme = "isph";  ///< isph | wcsph
+  std::string scheme = "isph";  ///< isph | wcsph | riemann
   double particle_spacing = 0.0;
   std::string particle_spacing_at;  ///< "file:line" of the particle_spacing key, for messages
 
@@ -92,7 +92,7 @@ struct Case {
   } pressure_solver;
 
   struct Collision {
-    bool enabled = true;       ///< default: on for ISPH; the WCSPH scheme does not use it
+    bool enabled = true;       ///< default: on for ISPH; the weakly compressible schemes do not use it
     double distance = 0.8;     ///< pairs closer than this (in dx) that approach each other collide
     double restitution = 0.2;  ///< restitution coefficient of a collision
   } collision;
@@ -114,6 +114,14 @@ struct Case {
     double density_diffusion_coefficient = 0.1;  ///< delta in delta-SPH
     double acoustic_cfl = 0.25;
   } wcsph;
+
+  /// The Riemann-SPH scheme's own keys; it shares the equation of state, sound speed, laminar viscosity and
+  /// acoustic CFL of the `wcsph` section.
+  struct Riemann {
+    std::string limiter = "low_dissipation";  ///< low_dissipation (Zhang et al. 2017) | none (full Roe dissipation)
+    double limiter_coefficient = 3.0;         ///< eta of the low-dissipation limiter
+    bool hydrostatic_reconstruction = true;   ///< left and right states taken to the pair midpoint with rho g
+  } riemann;
 
   struct Neighbours {
     int reorder_interval = 10;  ///< steps between reorderings of the particles by cell

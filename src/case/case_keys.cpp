@@ -159,33 +159,51 @@ void declare_keys(V& v, Case& c) {
              "([benchmarks.md](benchmarks.md))."},
             c.pressure_solver.reuse_preconditioner, 1, 1000);
 
-  v.choice({"wcsph", "equation_of_state", "Equation of state (book eq. 1-1), with gamma = 7 for Tait."},
+  // The weakly compressible schemes (wcsph and riemann) share the equation of state, the sound speed, the laminar
+  // viscosity and the acoustic time-step limit; artificial viscosity and delta-SPH are WCSPH's own dissipation.
+  v.choice({"wcsph", "equation_of_state",
+            "Equation of state (book eq. 1-1), with gamma = 7 for Tait. Both weakly compressible schemes (`wcsph`, "
+            "`riemann`)."},
            c.wcsph.equation_of_state, {"tait", "linear"});
   v.number({"wcsph", "sound_speed",
             "Numerical speed of sound c0 (m/s). 0 means 10 × `expected_max_speed`, which keeps density variations "
-            "near 1%."},
+            "near 1%. Both weakly compressible schemes."},
            c.wcsph.sound_speed, Allowed::non_negative("0: 10 x the expected maximum speed"));
   v.number({"wcsph", "expected_max_speed",
             "Expected largest flow speed U (m/s), used only to set c0. 0 means sqrt(2 \\|g\\| H), where H is the "
-            "vertical extent of the initial fluid (at least dx)."},
+            "vertical extent of the initial fluid (at least dx). Both weakly compressible schemes."},
            c.wcsph.expected_max_speed, Allowed::non_negative("0: sqrt(2 g H)"));
-  v.number({"wcsph", "artificial_viscosity", "alpha of Monaghan's artificial viscosity (book eq. 1-18)."},
+  v.number({"wcsph", "artificial_viscosity", "alpha of Monaghan's artificial viscosity (book eq. 1-18). WCSPH only."},
            c.wcsph.artificial_viscosity, Allowed::range(0.0, 2.0));
   v.boolean({"wcsph", "laminar_viscosity",
              "Whether to include the laminar viscous term with `fluid.viscosity`. The viscous time-step limit "
-             "applies either way."},
+             "applies either way. Both weakly compressible schemes."},
             c.wcsph.laminar_viscosity);
-  v.boolean(
-      {"wcsph", "density_diffusion", "Whether to add the delta-SPH density diffusion term to the continuity equation."},
-      c.wcsph.density_diffusion);
-  v.number({"wcsph", "density_diffusion_coefficient", "delta of delta-SPH."}, c.wcsph.density_diffusion_coefficient,
-           Allowed::range(0.0, 1.0));
-  v.number({"wcsph", "acoustic_cfl", "C_c in dt <= C_c h / (c0 + max\\|u\\|)."}, c.wcsph.acoustic_cfl,
-           Allowed::range(1e-6, 1.0));
+  v.boolean({"wcsph", "density_diffusion",
+             "Whether to add the delta-SPH density diffusion term to the continuity equation. WCSPH only."},
+            c.wcsph.density_diffusion);
+  v.number({"wcsph", "density_diffusion_coefficient", "delta of delta-SPH. WCSPH only."},
+           c.wcsph.density_diffusion_coefficient, Allowed::range(0.0, 1.0));
+  v.number({"wcsph", "acoustic_cfl", "C_c in dt <= C_c h / (c0 + max\\|u\\|). Both weakly compressible schemes."},
+           c.wcsph.acoustic_cfl, Allowed::range(1e-6, 1.0));
+
+  v.choice({"riemann", "limiter",
+            "Dissipation of the pair Riemann solver in the momentum equation (`src/operators/riemann_solver.hpp`). "
+            "`low_dissipation`: the limiter of Zhang, Hu & Adams (2017), beta = min(eta max(U_L - U_R, 0) / c, 1), "
+            "none where a pair separates. `none`: the full linearised (Roe) dissipation, beta = 1."},
+           c.riemann.limiter, {"low_dissipation", "none"});
+  v.number({"riemann", "limiter_coefficient",
+            "eta of the low-dissipation limiter (Zhang et al. 2017 use 3). 0 removes the pressure dissipation."},
+           c.riemann.limiter_coefficient, Allowed::range(0.0, 1000.0));
+  v.boolean({"riemann", "hydrostatic_reconstruction",
+             "Whether the left and right states of a pair are taken to its midpoint with the hydrostatic gradient "
+             "(rho g, and rho (g - a_w) towards a wall), so that still water has no pressure jump to dissipate. "
+             "Without it the continuity dissipation diffuses the hydrostatic stratification away."},
+            c.riemann.hydrostatic_reconstruction);
 
   v.fallback(c.collision.enabled, c.scheme == "isph");
   v.boolean({"collision", "enabled", "Whether the collision model is applied.",
-             "`true` with `scheme: isph`, `false` with `scheme: wcsph`"},
+             "`true` with `scheme: isph`, `false` with `wcsph` and `riemann` (which do not apply it)"},
             c.collision.enabled);
   v.number({"collision", "distance", "d_c in units of dx. A pair closer than this that is approaching collides."},
            c.collision.distance, Allowed::range(0.0, 1.0));

@@ -211,7 +211,7 @@ Case read_root(YAML::Node root_node, std::shared_ptr<YamlSource> source) {
     root.fail("name", "'" + c.name + "' must be a plain directory name (no slashes or blanks)");
   c.dimension = static_cast<int>(root.get_int("dimension", c.dimension, 2, 3));
   const int dim = c.dimension;
-  c.scheme = root.get_choice("scheme", c.scheme, {"isph", "wcsph"});
+  c.scheme = root.get_choice("scheme", c.scheme, {"isph", "wcsph", "riemann"});
   c.particle_spacing = root.require_double("particle_spacing");
   c.particle_spacing_at = root.where("particle_spacing");
   require_positive(root, "particle_spacing", c.particle_spacing);

@@ -58,6 +58,7 @@ std::string case_to_yaml(const Case& c) {
   section("free_surface");
   section("pressure_solver");
   section("wcsph");
+  section("riemann");
   section("collision");
   section("shifting");
   section("neighbours");

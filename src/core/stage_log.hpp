@@ -3,8 +3,8 @@
 // wall-clock totals per stage for summary.json (available without -log_view).
 //
 // Each part of a run registers the stages it has: the driver `neighbours` and `output`, a scheme the stages of its
-// own algorithm (IsphScheme: free_surface, predict, ...; weakly compressible schemes: equation_of_state, rates, ...). A stage is
-// timed by wrapping the call:
+// own algorithm (IsphScheme: free_surface, predict, ...; weakly compressible schemes: equation_of_state, rates, ...). A
+// stage is timed by wrapping the call:
 //
 //     log.time(stages.predict, [&] { predict(t, dt); });
 #include <petscsys.h>

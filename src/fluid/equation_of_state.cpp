@@ -30,6 +30,12 @@ double EquationOfState::density(double p) const {
   return rho0_ * std::pow(std::max(1.0 + p / b, 1e-3), 1.0 / tait_gamma);
 }
 
+double EquationOfState::local_sound_speed(double rho) const {
+  if (type_ == Type::linear) return c0_;
+  // dp/drho = B gamma (rho/rho0)^(gamma-1) / rho0 = c0^2 (rho/rho0)^(gamma-1).
+  return c0_ * std::pow(rho / rho0_, 0.5 * (tait_gamma - 1.0));
+}
+
 double weakly_compressible_sound_speed(double sound_speed, double expected_max_speed, double gravity,
                                        double fluid_height, double dx) {
   if (sound_speed > 0.0) return sound_speed;

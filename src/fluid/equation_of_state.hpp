@@ -21,7 +21,11 @@ class EquationOfState {
   double pressure(double rho) const;
   double density(double p) const;
 
+  /// The reference sound speed c0.
   double sound_speed() const { return c0_; }
+  /// The sound speed c(rho) = sqrt(dp/drho) at density rho: c0 for the linear law, c0 (rho/rho0)^((gamma-1)/2)
+  /// for Tait.
+  double local_sound_speed(double rho) const;
   double reference_density() const { return rho0_; }
   Type type() const { return type_; }
   /// "Tait" or "linear", for the log.
