@@ -20,10 +20,14 @@
 // of the continuity dissipation (the same reason WCSPH's delta-SPH diffuses only the dynamic density, Fourtakas et
 // al. 2019). Towards a wall particle the gradient is rho_bar (g - a_w), the one Adami's wall pressure carries.
 //
-// Walls: a wall neighbour's pressure and density are Adami's (shared with WCSPH); its velocity in the Riemann problem
-// is the no-slip extrapolation u_w = 2 v_w - (Shepard average of the fluid velocity), whose normal part mirrors the
-// fluid's approach, so that the wall is the reflecting boundary of the Riemann problem (Zhang et al. 2017 mirror the
-// fluid particle's own velocity per pair; the Shepard average is Adami et al.'s smoother version of the same).
+// Walls: a wall neighbour's pressure and density are Adami's (shared with WCSPH). Its velocity in the Riemann problem
+// is the fluid particle's own velocity reflected across the wall in the wall's frame, u_w = u_i - 2 ((u_i - v_w) . n_i)
+// n_i, with n_i the unit vector towards the wall from the kernel gradient of the wall particles around i: the wall
+// is the impermeable, reflecting boundary of the Riemann problem (Zhang et al. 2017 reflect the fluid velocity per
+// pair), and a particle sliding along it sees no jump, so the Riemann dissipation adds no friction; no slip comes
+// from the laminar viscous term with Adami's extrapolated velocity, as in WCSPH. Measured on the dam break at
+// dx = 20 mm: reflecting the whole velocity (no slip in the Riemann problem too) slowed the surge front by 8% at
+// t = 0.4 s against WCSPH and ISPH.
 #include <string>
 #include <vector>
 
@@ -42,10 +46,13 @@ class RiemannScheme : public WeaklyCompressibleScheme<Dim> {
 
  private:
   void rates(std::vector<double>& drho, std::vector<Vec<Dim>>& du) override;
+  /// Unit normal towards the wall of every owned fluid particle with wall neighbours (zero otherwise):
+  /// n_i = sum_w V_w grad_i W_iw / |...|.
+  void wall_normals();
 
   RiemannLimiter limiter_;
   bool reconstruct_;
-  std::vector<Vec<Dim>> u_wall_;
+  std::vector<Vec<Dim>> u_visc_, normal_;
   std::vector<double> sound_;
 };
 

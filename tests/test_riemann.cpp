@@ -152,7 +152,8 @@ gravity: [0.0, 0.0]
 fluid: {viscosity: 0.0}
 time: {end: 1.0}
 wcsph: {sound_speed: 20.0}
-riemann: {limiter: )" + limiter + R"(}
+riemann: {limiter: )" + limiter +
+                           R"(}
 domain: {min: [-0.5, -0.5], max: [0.7, 0.7]}
 geometry:
   - {type: fluid_box, min: [0.0, 0.0], max: [0.2, 0.2]}

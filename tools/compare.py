@@ -1,20 +1,25 @@
 #!/usr/bin/python3
-"""Compare the pressure of two isph runs (typically ISPH and WCSPH on the same case): metrics and plots.
+"""Compare the pressure of isph runs (typically ISPH, WCSPH and Riemann-SPH on the same case): metrics and plots.
 
-  /usr/bin/python3 tools/compare.py RUN_A RUN_B --out DIR [--labels isph wcsph] [--window 0.02]
-                                    [--depth H] [--rest] [--times 0.2 0.4 0.6]
+  /usr/bin/python3 tools/compare.py RUN [RUN ...] --out DIR [--labels isph wcsph riemann] [--cutoff HZ]
+                                    [--impact-duration S] [--depth H] [--rest] [--times 0.2 0.4 0.6]
 
-Writes DIR/metrics.json and prints a table; with matplotlib also DIR/pressure_probes.png and
-DIR/pressure_field_<t>.png. The metrics (defined with formulas in docs/compare.md), per run:
+Writes DIR/metrics.json (keyed by label) and prints a table; with matplotlib also DIR/pressure_probes.png and
+DIR/pressure_field_<t>.png. The metrics (defined with formulas in docs/compare.md and in tools/compare_metrics.py),
+per run:
 
-  temporal_noise[probe]  RMS over time of (p - moving average of p over `window` seconds) / (rho g H)
-  spatial_noise          RMS over fluid particles of (p_i - <p>_i) / (rho g H), <p>_i the Shepard average of the
-                         fluid pressure around i, averaged over frames
+  temporal_noise[probe]  RMS over the common noise window of the pressure minus its zero-phase Butterworth low-pass
+                         at `cutoff` (default 2 sqrt(g/H) Hz), all runs resampled to one rate, impacts left out,
+                         divided by rho g H
+  impacts[probe]         peak, rise time and impulse of the impact that wets a probe dry at the start
+  spatial_noise          RMS over the fluid particles farther than 2h from the free surface and the walls of the
+                         residual against a linear least-squares fit over the kernel support, divided by rho g H,
+                         averaged over frames
   hydrostatic_l2         for a case at rest (--rest, or max speed below 1% of sqrt(g H) at the end): relative L2
                          error of the last frame's pressure against rho g (H - y)
   wall_seconds, steps, mean_dt   from summary.json
 
-H is the initial fluid height (--depth, default: from the first frame, top fluid particle + dx/2). Both runs are
+H is the initial fluid height (--depth, default: from the first frame, top fluid particle + dx/2). Every run is
 measured by this same code. Needs numpy, scipy, h5py and PyYAML; matplotlib only for the plots.
 """
 import argparse
@@ -24,11 +29,17 @@ import os
 
 import numpy as np
 
-# tools/ is this script's directory, so its packages import directly.
+# tools/ is this script's directory, so its modules import directly.
+import compare_metrics
 import report_helpers
-from validation import isph_io, neighbours
+from validation import isph_io
 
-G = 9.81
+G = compare_metrics.G
+# The default cut-off, in units of the gravity rate sqrt(g/H): periods shorter than half the gravity time scale
+# sqrt(H/g) are not part of the gravity-driven flow at a wall outside impacts (docs/compare.md#metrics).
+CUTOFF_PER_GRAVITY_RATE = 2.0
+# The default impact window (s) after a probe is wetted (docs/compare.md#metrics).
+IMPACT_DURATION = 0.02
 
 
 def case_constants(directory):
@@ -38,54 +49,14 @@ def case_constants(directory):
     return rho, dx, isph_io.config_number(directory, "kernel.h_over_dx", 1.3) * dx
 
 
-def moving_average(t, p, window):
-    """Centred moving average of p(t) over `window` seconds (samples need not be uniform)."""
-    out = np.empty_like(p)
-    lo = hi = 0
-    csum = np.concatenate([[0.0], np.cumsum(p)])
-    for k in range(len(t)):
-        while t[lo] < t[k] - 0.5 * window:
-            lo += 1
-        while hi < len(t) and t[hi] <= t[k] + 0.5 * window:
-            hi += 1
-        out[k] = (csum[hi] - csum[lo]) / (hi - lo)
-    return out
-
-
-def temporal_noise(directory, scale, window):
-    """Per probe, the RMS of p - (moving average of p) over the run, divided by `scale`; and the probe series
-    (t, {probe: p}) for the plot."""
-    probes = isph_io.probes(directory)
-    t = probes.pop("time")
-    # The sample at the start time is taken before any pressure was computed (ISPH starts from p = 0, WCSPH from
-    # its initial density): it is not part of either scheme's signal.
-    signal = t > t[0] if len(t) > 1 else np.ones(len(t), dtype=bool)
-    t = t[signal]
-    probes = {name: p[signal] for name, p in probes.items()}
-    noise = {name: float(np.sqrt(np.mean((p - moving_average(t, p, window)) ** 2)) / scale)
-             for name, p in probes.items()}
-    return noise, (t, probes)
-
-
-def spatial_noise(files, scale, h):
-    """RMS over fluid particles of p - (Shepard average of p), divided by `scale`, averaged over the frames."""
-    noise = []
-    for path in files[1:]:  # frame 0 is the initial state, before any pressure was computed
-        fr = isph_io.load_frame(path)
-        fluid = fr["kind"] == 0
-        x, p = fr["position"][fluid], fr["pressure"][fluid]
-        noise.append(np.sqrt(np.mean((p - neighbours.shepard_average(x, p, h)) ** 2)) / scale)
-    return float(np.mean(noise)) if noise else float("nan")
-
-
-def run_metrics(directory, depth, rho, h, window, rest):
+def run_metrics(directory, depth, rho, h, rest):
+    """The metrics of one run that need no other run: cost, spatial noise, hydrostatic error."""
     summary = isph_io.summary(directory)
     scale = rho * G * depth
     metrics = {"scheme": summary.get("scheme"), "wall_seconds": summary["wall_seconds"], "steps": summary["steps"],
                "mean_dt": summary["sim_time"] / max(summary["steps"], 1)}
-    metrics["temporal_noise"], series = temporal_noise(directory, scale, window)
     files = isph_io.frame_files(directory)
-    metrics["spatial_noise"] = spatial_noise(files, scale, h)
+    metrics["spatial_noise"] = compare_metrics.spatial_noise(files, h, scale)
     fr = isph_io.load_frame(files[-1])
     fluid = fr["kind"] == 0
     speed = np.linalg.norm(fr["velocity"][fluid], axis=1).max()
@@ -95,7 +66,23 @@ def run_metrics(directory, depth, rho, h, window, rest):
         exact = rho * G * (depth - fr["position"][fluid, -1])
         p = fr["pressure"][fluid]
         metrics["hydrostatic_l2"] = float(np.sqrt(np.sum((p - exact) ** 2) / np.sum(exact ** 2)))
-    return metrics, series
+    return metrics
+
+
+def measure(runs, labels, depth, rho, h, cutoff, impact_duration, rest):
+    """metrics.json's content for the runs, and their probe series for the plot."""
+    scale = rho * G * depth
+    series = [compare_metrics.probe_series(run) for run in runs]
+    temporal, common = compare_metrics.temporal_metrics(series, scale, cutoff, impact_duration)
+    results = {}
+    for label, run, noise in zip(labels, runs, temporal):
+        results[label] = run_metrics(run, depth, rho, h, rest)
+        results[label].update(noise)
+    results["definitions"] = {
+        "scale_pa": scale, "depth_m": depth, "cutoff_hz": cutoff,
+        "filter": f"Butterworth low-pass of order {compare_metrics.FILTER_ORDER}, zero phase (scipy sosfiltfilt)",
+        "impact_duration_s": impact_duration, **common, "see": "docs/compare.md"}
+    return results, series
 
 
 def plot_probes(plt, out, labels, series):
@@ -149,36 +136,44 @@ def print_table(results, labels):
     print(f"{'metric':32s}" + "".join(f"{l:>16s}" for l in labels))
     for name in results[labels[0]]["temporal_noise"]:
         print(f"{'temporal noise ' + name:32s}" + "".join(f"{results[l]['temporal_noise'][name]:16.3e}" for l in labels))
+    for name in results[labels[0]]["impacts"]:
+        for key, unit in (("peak_pa", "Pa"), ("rise_time_s", "s"), ("impulse_pa_s", "Pa s")):
+            row = [results[l]["impacts"].get(name, {}).get(key, float("nan")) for l in labels]
+            print(f"{'impact ' + name + ' ' + key.rsplit('_', 1)[0].replace('_', ' ') + ' (' + unit + ')':32s}" +
+                  "".join(f"{v:16.4g}" for v in row))
     at_rest = all(results[l]["at_rest"] for l in labels)
     for key in ["spatial_noise"] + (["hydrostatic_l2"] if at_rest else []) + ["wall_seconds", "steps", "mean_dt"]:
         print(f"{key.replace('_', ' '):32s}" + "".join(f"{results[l][key]:16.4g}" for l in labels))
 
 
+def fluid_depth(run, dx):
+    """The initial fluid height: vertical extent of the first frame's fluid particles plus dx."""
+    first = isph_io.load_frame(isph_io.frame_files(run)[0])
+    y = first["position"][first["kind"] == 0, -1]
+    return float(y.max() - y.min() + dx)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("runs", nargs=2)
+    parser.add_argument("runs", nargs="+")
     parser.add_argument("--out", required=True)
-    parser.add_argument("--labels", nargs=2, default=None)
-    parser.add_argument("--window", type=float, default=0.02)
+    parser.add_argument("--labels", nargs="+", default=None)
+    parser.add_argument("--cutoff", type=float, default=None,
+                        help=f"low-pass cut-off (Hz); default {CUTOFF_PER_GRAVITY_RATE:g} sqrt(g/H)")
+    parser.add_argument("--impact-duration", type=float, default=IMPACT_DURATION,
+                        help="impact window after a probe is wetted (s)")
     parser.add_argument("--depth", type=float, default=None)
     parser.add_argument("--rest", action="store_true", help="the case is at rest: also report hydrostatic_l2")
     parser.add_argument("--times", type=float, nargs="*", default=None)
     args = parser.parse_args()
+    labels = args.labels or [isph_io.summary(r)["scheme"] for r in args.runs]
+    if len(labels) != len(args.runs):
+        parser.error(f"{len(labels)} labels for {len(args.runs)} runs")
     os.makedirs(args.out, exist_ok=True)
     rho, dx, h = case_constants(args.runs[0])
-    labels = args.labels or [isph_io.summary(r)["scheme"] for r in args.runs]
-    depth = args.depth
-    if depth is None:
-        first = isph_io.load_frame(isph_io.frame_files(args.runs[0])[0])
-        y = first["position"][first["kind"] == 0, -1]
-        depth = float(y.max() - y.min() + dx)
-    results, series = {}, []
-    for label, run in zip(labels, args.runs):
-        metrics, s = run_metrics(run, depth, rho, h, args.window, args.rest)
-        results[label] = metrics
-        series.append(s)
-    results["definitions"] = {"scale_pa": rho * G * depth, "depth_m": depth, "window_s": args.window,
-                              "see": "docs/compare.md"}
+    depth = args.depth if args.depth is not None else fluid_depth(args.runs[0], dx)
+    cutoff = args.cutoff if args.cutoff is not None else CUTOFF_PER_GRAVITY_RATE * np.sqrt(G / depth)
+    results, series = measure(args.runs, labels, depth, rho, h, cutoff, args.impact_duration, args.rest)
     with open(os.path.join(args.out, "metrics.json"), "w") as f:
         json.dump(results, f, indent=2)
     print_table(results, labels)
