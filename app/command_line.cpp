@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+
 #include "core/error.hpp"
 
 namespace isph {
@@ -11,17 +13,18 @@ std::string usage_text() {
 
 Usage:
   isph run CASE [--out DIR] [--restart DIR|FRAME.h5] [--set key.path=value]... [PETSc options]
-  isph compare CASE [--out DIR] [--set key.path=value]... [PETSc options]
+  isph compare CASE [--schemes isph,wcsph,riemann] [--out DIR] [--set key.path=value]... [PETSc options]
   isph --help
   isph --version
 
 Commands:
   run CASE            run the case file CASE (YAML, see docs/case-files.md) to its end time
-  compare CASE        run CASE with the ISPH and the WCSPH scheme and compare their pressure: metrics.json,
-                      a table and plots in out/<name>/compare/ (docs/compare.md)
+  compare CASE        run CASE with the ISPH, WCSPH and Riemann-SPH schemes and compare their pressure:
+                      metrics.json, a table and plots in out/<name>/compare/ (docs/compare.md)
 
 Options:
   --out DIR           write the output to DIR (frames in DIR/frames) instead of out/<case name>
+  --schemes LIST      compare: the schemes to run, comma-separated (default isph,wcsph,riemann)
   --restart DIR|FILE  continue a run from the newest complete frame or checkpoint in DIR/frames, or from a frame
                       file; the case file must be the same (docs/usage.md)
   --set key=value     override a case-file value, e.g. --set time.end=0.5 --set particle_spacing=0.01;
@@ -68,6 +71,23 @@ void split_petsc_arguments(int argc, const char* const* argv, std::vector<std::s
   throw InputError("unexpected argument '" + extra + "': isph " + command + " takes one case file (try: isph --help)");
 }
 
+/// The --schemes list of `isph compare`: known schemes, each once.
+std::vector<std::string> parse_schemes(const std::string& list) {
+  std::vector<std::string> schemes;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    if (name != "isph" && name != "wcsph" && name != "riemann")
+      throw InputError("--schemes: unknown scheme '" + name + "' (isph, wcsph, riemann, comma-separated)");
+    if (std::find(schemes.begin(), schemes.end(), name) != schemes.end())
+      throw InputError("--schemes: scheme '" + name + "' given twice");
+    schemes.push_back(name);
+    start = comma + 1;
+  }
+  return schemes;
+}
+
 }  // namespace
 
 CommandLine parse_command_line(int argc, const char* const* argv) {
@@ -95,16 +115,18 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
   app.allow_extras();
   bool help = false;
   std::vector<std::string> sets;
+  std::string schemes;
   app.add_flag("--help", help);
   app.add_option("--out", cl.out_dir);
   app.add_option("--restart", cl.restart);
   app.add_option("--set", sets)->allow_extra_args(false);
+  app.add_option("--schemes", schemes);
   app.add_option("case", cl.case_path);
   std::vector<std::string> reversed(ours.rbegin(), ours.rend());  // CLI11 takes the arguments last-first
   try {
     app.parse(reversed);
   } catch (const CLI::ArgumentMismatch& e) {
-    for (const char* option : {"--out", "--restart", "--set"})
+    for (const char* option : {"--out", "--restart", "--set", "--schemes"})
       if (std::string(e.what()).find(option) != std::string::npos)
         throw InputError(std::string(option) + " needs a value (try: isph --help)");
     throw InputError(std::string(e.what()) + " (try: isph --help)");
@@ -117,6 +139,10 @@ CommandLine parse_command_line(int argc, const char* const* argv) {
   }
   for (const auto& extra : app.remaining()) refuse_extra(cl.command, extra);
   if (app.count("--out") && cl.out_dir.empty()) throw InputError("--out needs a directory");
+  if (app.count("--schemes")) {
+    if (cl.command != "compare") throw InputError("--schemes is an option of isph compare, not of isph " + cl.command);
+    cl.schemes = parse_schemes(schemes);
+  }
   if (app.count("--restart") && cl.restart.empty())
     throw InputError("--restart needs an output directory or a frame file");
   for (const auto& kv : sets) {

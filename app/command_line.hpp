@@ -2,7 +2,7 @@
 // The `isph` command line:
 //
 //   isph run CASE [--out DIR] [--set key.path=value]... [PETSc options]
-//   isph compare CASE [--out DIR] [--set key.path=value]... [PETSc options]
+//   isph compare CASE [--schemes isph,wcsph,riemann] [--out DIR] [--set key.path=value]... [PETSc options]
 //   isph --help | --version
 //
 // Our own options have two dashes; every single-dash argument (and the value after it) is passed to PETSc
@@ -21,6 +21,8 @@ struct CommandLine {
   std::string restart;  ///< --restart DIR|FRAME.h5
   std::vector<Override> overrides;
   std::vector<std::string> petsc_args;  ///< without argv[0]
+  /// compare: the schemes to run, in this order (--schemes, default all three).
+  std::vector<std::string> schemes{"isph", "wcsph", "riemann"};
 };
 
 /// Parse argv. Throws InputError with a one-line reason on a malformed command line.

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "case/case.hpp"
 #include "core/error.hpp"
@@ -30,37 +31,41 @@ std::string quote(const std::string& s) {
 }  // namespace
 
 int run_compare(const CommandLine& cl) {
-  const Case isph_case = read_case(cl.case_path, cl.overrides);
-  std::vector<Override> wcsph_overrides = cl.overrides;
-  wcsph_overrides.push_back({"scheme", "wcsph"});
-  const Case wcsph_case = read_case(cl.case_path, wcsph_overrides);
+  // Every case is read (and so checked) before the first run starts.
+  std::vector<Case> cases;
+  for (const auto& scheme : cl.schemes) {
+    std::vector<Override> overrides = cl.overrides;
+    overrides.push_back({"scheme", scheme});
+    cases.push_back(read_case(cl.case_path, overrides));
+  }
   RunOptions base;
   base.out_dir = cl.out_dir;
-  const std::string root = output_directory(isph_case, base) + "/compare";
+  const std::string root = output_directory(cases.front(), base) + "/compare";
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
 
   RunOptions options;
   options.print_config = false;
-  options.out_dir = root + "/isph";
-  if (rank == 0) std::cout << "# compare: ISPH run into " << options.out_dir << std::endl;
-  Case c = isph_case;
-  c.scheme = "isph";
-  run_simulation(c, options);
-  options.out_dir = root + "/wcsph";
-  if (rank == 0) std::cout << "# compare: WCSPH run into " << options.out_dir << std::endl;
-  run_simulation(wcsph_case, options);
+  std::string runs, labels;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const std::string& scheme = cl.schemes[k];
+    options.out_dir = root + "/" + scheme;
+    if (rank == 0) std::cout << "# compare: " << scheme << " run into " << options.out_dir << std::endl;
+    run_simulation(cases[k], options);
+    runs += " " + quote(options.out_dir);
+    labels += " " + scheme;
+  }
 
   if (rank != 0) return exit_ok;
-  // Metrics and plots are made by the same script for both runs, so that a user can also compare any two runs.
+  // Metrics and plots are made by the same script for every run, so that a user can also compare any runs.
   const std::string script = std::string(ISPH_TOOLS_DIR) + "/compare.py";
   const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command = std::string(python) + " " + quote(script) + " " + quote(root + "/isph") + " " +
-                              quote(root + "/wcsph") + " --out " + quote(root) + " --labels isph wcsph";
+  const std::string command =
+      std::string(python) + " " + quote(script) + runs + " --out " + quote(root) + " --labels" + labels;
   const int status = std::system(command.c_str());
   if (status != 0) {
-    std::cerr << "isph: error: the comparison script failed (" << command << "); the two runs are complete in " << root
-              << "/isph and " << root << "/wcsph" << std::endl;
+    std::cerr << "isph: error: the comparison script failed (" << command << "); the runs are complete in " << root
+              << "/<scheme>" << std::endl;
     return exit_run_failed;
   }
   return exit_ok;

@@ -137,10 +137,9 @@ def print_table(results, labels):
     for name in results[labels[0]]["temporal_noise"]:
         print(f"{'temporal noise ' + name:32s}" + "".join(f"{results[l]['temporal_noise'][name]:16.3e}" for l in labels))
     for name in results[labels[0]]["impacts"]:
-        for key, unit in (("peak_pa", "Pa"), ("rise_time_s", "s"), ("impulse_pa_s", "Pa s")):
+        for key, text in (("peak_pa", "peak (Pa)"), ("rise_time_s", "rise time (s)"), ("impulse_pa_s", "impulse (Pa s)")):
             row = [results[l]["impacts"].get(name, {}).get(key, float("nan")) for l in labels]
-            print(f"{'impact ' + name + ' ' + key.rsplit('_', 1)[0].replace('_', ' ') + ' (' + unit + ')':32s}" +
-                  "".join(f"{v:16.4g}" for v in row))
+            print(f"{'impact ' + name + ' ' + text:32s}" + "".join(f"{v:16.4g}" for v in row))
     at_rest = all(results[l]["at_rest"] for l in labels)
     for key in ["spatial_noise"] + (["hydrostatic_l2"] if at_rest else []) + ["wall_seconds", "steps", "mean_dt"]:
         print(f"{key.replace('_', ' '):32s}" + "".join(f"{results[l][key]:16.4g}" for l in labels))

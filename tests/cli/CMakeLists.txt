@@ -48,3 +48,9 @@ add_test(NAME cli_mpi_two_ranks
 set_tests_properties(cli_mpi_two_ranks PROPERTIES LABELS cli TIMEOUT 120)
 isph_cli_test(second_case_file 2 "unexpected argument 'second.yaml': isph run takes one case file"
               run ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml second.yaml --out ${out})
+isph_cli_test(compare_unknown_scheme 2 "--schemes: unknown scheme 'sph' \\(isph, wcsph, riemann, comma-separated\\)"
+              compare ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml --schemes isph,sph --out ${out})
+isph_cli_test(compare_scheme_twice 2 "--schemes: scheme 'wcsph' given twice"
+              compare ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml --schemes wcsph,riemann,wcsph --out ${out})
+isph_cli_test(schemes_on_run 2 "--schemes is an option of isph compare, not of isph run"
+              run ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml --schemes isph --out ${out})

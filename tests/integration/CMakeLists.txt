@@ -46,8 +46,28 @@ isph_run_test(dam_break_wcsph_short dam_break cases/dam_break.yaml
               ARGS --set particle_spacing=0.02 --set time.end=0.6 --set time.output_interval=0.02 --set scheme=wcsph
               CHECK_ARGS "1.61 0.02" LABELS validation)
 
-# `isph compare` on the coarse dam break (dx = 20 mm) to 0.6 s (the surge reaches the probes at about 0.45 s): both runs, metrics.json with every metric finite,
-# the plots and the table (check_compare.py), and ISPH's pressure smoother than WCSPH's.
+# And with Riemann-SPH.
+isph_run_test(dam_break_riemann_short dam_break cases/dam_break.yaml
+              ARGS --set particle_spacing=0.02 --set time.end=0.6 --set time.output_interval=0.02 --set scheme=riemann
+              CHECK_ARGS "1.61 0.02" LABELS validation)
+
+# Riemann-SPH in the still tank (dx = 20 mm, 2 s, 0.5 m deep and, for speed, 0.3 m wide): a weakly compressible
+# scheme settles at the discrete equilibrium of its uncorrected pressure gradient, 2.7% above hydrostatic at the bottom
+# (check_run.py hydrostatic_wc says why). With the low-dissipation limiter (the default) the lattice rearranges at a
+# few per cent of sqrt(g H) (the check: below 0.1 sqrt(g H), no bulk motion); with the full Roe dissipation (limiter
+# none) the water stays still to the ISPH tolerance, 1e-3 sqrt(g H).
+set(isph_narrow_tank --set particle_spacing=0.02 --set time.end=2 --set time.output_interval=0.5
+    "--set" "geometry.0.max=[0.3, 0.7]" "--set" "geometry.1.max=[0.3, 0.5]"
+    "--set" "probes=[{name: bottom, position: [0.15, 0.0]}]")
+isph_run_test(hydrostatic_riemann hydrostatic_wc cases/hydrostatic.yaml
+              ARGS --set scheme=riemann ${isph_narrow_tank} CHECK_ARGS "0.5 0.1" LABELS validation)
+isph_run_test(hydrostatic_riemann_dissipative hydrostatic_wc cases/hydrostatic.yaml
+              ARGS --set scheme=riemann --set riemann.limiter=none ${isph_narrow_tank} CHECK_ARGS "0.5 1e-3"
+              LABELS validation)
+
+# `isph compare` on the coarse dam break (dx = 20 mm) to 0.6 s (the surge reaches the probes at about 0.45 s): the
+# three schemes, metrics.json with every metric finite, the plots and the table, the temporal metric on signals of
+# known noise, the Riemann front against ISPH's and WCSPH's, and the claims of docs/compare.md (check_compare.py).
 add_test(NAME compare_dam_break_short
          COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1
                  ${CMAKE_CURRENT_SOURCE_DIR}/compare_and_check.sh $<TARGET_FILE:isph> ${ISPH_PYTHON}

@@ -2,6 +2,8 @@
 """Physics checks on the output directory of an isph run (docs/output.md), used by ctest.
 
   check_run.py hydrostatic DIR H       pressure vs rho g (H - y) and particles at rest (last frame)
+  check_run.py hydrostatic_wc DIR H U   a weakly compressible scheme's still tank: pressure at the discrete equilibrium,
+                                        max speed below U sqrt(g H) (last frame)
   check_run.py dam_break DIR X_WALL     particle count conserved, nothing leaves the tank, the front advances
   check_run.py schema DIR               every output file exists and frames have the documented datasets
   check_run.py deletion DIR             particles leaving the domain are deleted and counted, nothing else is lost
@@ -100,6 +102,47 @@ def check_hydrostatic_offset(directory, depth, dx):
         fail(f"max speed {speed:.3e} >= 1e-3 sqrt(g H)")
 
 
+def lattice_gradient_factor(h_over_dx):
+    """M_yy = sum_j V_j (y_j - y_i) dW/dy_i on the square lattice of spacing dx with the Wendland C2 kernel: the
+    factor by which the uncorrected SPH pressure gradient sum_j V_j (p_i + p_j) grad_i W_ij / rho (book eqs. 1-14,
+    1-15) underestimates a linear pressure gradient in full support (0.974 for h = 1.3 dx)."""
+    h = h_over_dx  # in units of dx, so V_j = 1
+    k = np.arange(-int(2 * h) - 1, int(2 * h) + 2)
+    x, y = np.meshgrid(k, k)  # offsets r_j - r_i of the lattice neighbours
+    r = np.hypot(x, y)
+    q = r / h
+    inside = (q < 2.0) & (r > 0)
+    dw = np.where(inside, 7.0 / (4.0 * np.pi * h * h) * (-5.0 * q * (1.0 - 0.5 * q) ** 3) / h, 0.0)  # W'(r)
+    # grad_i W_ij = W'(r) (r_i - r_j) / r, so (y_j - y_i) times its y part is -W'(r) y^2 / r.
+    return float(np.sum(-dw[inside] * y[inside] ** 2 / r[inside]))
+
+
+def check_hydrostatic_weakly_compressible(directory, depth, speed_bound):
+    """A weakly compressible scheme (pressure from density) in a still tank cannot reach the exact hydrostatic pressure:
+    its fluid settles where the discrete momentum balance holds, and with the uncorrected kernel gradient of (1-15)
+    that is |grad p| = rho g / M_yy (lattice_gradient_factor), a pressure 1/M_yy - 1 = 2.7% too high at the bottom for
+    h = 1.3 dx, at every resolution (a consistency error of the kernel sum on the lattice, not a truncation error that
+    shrinks with dx). So the check is that the scheme reaches that equilibrium, and that the water stays in the tank
+    without bulk motion."""
+    last, l2, speed = at_rest(directory, depth)
+    factor = lattice_gradient_factor(float(isph_io.config_value(directory, "kernel.h_over_dx")))
+    probes = isph_io.probes(directory)
+    late = probes["time"] >= probes["time"][-1] - 0.5
+    bottom = probes["bottom"][late].mean() / (RHO * G * depth)
+    print(f"t = {last['time']}: bottom pressure over the last 0.5 s {bottom:.4f} rho g H (discrete equilibrium "
+          f"1/M_yy = {1.0 / factor:.4f}), relative L2 error {l2:.3e}, max speed {speed / np.sqrt(G * depth):.2e} "
+          f"sqrt(g H)")
+    # The mean over the last 0.5 s averages the acoustic ringing (period 4 H / c0 = 0.064 s, eight periods); what is
+    # left of it, about 1% of rho g H after 2 s at dx = 20 mm, and the slow rearrangement of the lattice give the 1.5%.
+    if not abs(bottom * factor - 1.0) < 0.015:
+        fail(f"bottom pressure {bottom:.4f} rho g H is not within 1.5% of the discrete equilibrium {1.0 / factor:.4f}")
+    # The L2 error of a linear profile too steep by 1/M_yy - 1 is that fraction, plus the same 1.5%.
+    if not l2 < 1.0 / factor - 1.0 + 0.015:
+        fail(f"hydrostatic pressure error {l2:.3e} exceeds the discrete-equilibrium error {1.0 / factor - 1.0:.3e} + 1.5%")
+    if not speed < speed_bound * np.sqrt(G * depth):
+        fail(f"max speed {speed:.3e} >= {speed_bound} sqrt(g H)")
+
+
 def check_dam_break(directory, x_wall):
     files = frames(directory)
     dx = float(sys.argv[4]) if len(sys.argv) > 4 else 0.02
@@ -175,6 +218,9 @@ if __name__ == "__main__":
     elif what == "hydrostatic_offset":
         check_schema(directory)
         check_hydrostatic_offset(directory, float(sys.argv[3]), float(sys.argv[4]))
+    elif what == "hydrostatic_wc":
+        check_schema(directory)
+        check_hydrostatic_weakly_compressible(directory, float(sys.argv[3]), float(sys.argv[4]))
     elif what == "dam_break":
         check_schema(directory)
         check_dam_break(directory, float(sys.argv[3]))
