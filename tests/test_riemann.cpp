@@ -173,7 +173,8 @@ geometry:
 /// e(rho) = (B / rho0) [(rho/rho0)^(gamma-1) / (gamma-1) + rho0/rho - gamma/(gamma-1)], for which de/drho = p/rho^2
 /// (book eqs. 1-19, 1-20 for a barotropic fluid: e depends on rho only).
 double energy(const isph::ParticleSystem<2>& s, const EquationOfState& eos) {
-  const double gamma = EquationOfState::tait_gamma, b = c0 * c0 * rho0 / gamma;
+  const double gamma = EquationOfState::tait_gamma;
+  const double b = eos.sound_speed() * eos.sound_speed() * eos.reference_density() / gamma;
   double e = 0.0;
   const auto& p = s.particles;
   for (std::size_t i = 0; i < s.n_owned(); ++i) {
