@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "fluid/equation_of_state.hpp"
 
 TEST_CASE("equation of state: density(pressure(rho)) = rho, p(rho0) = 0, dp/drho = c0^2", "[eos]") {
@@ -29,4 +30,6 @@ TEST_CASE("equation of state: density(pressure(rho)) = rho, p(rho0) = 0, dp/drho
   CHECK(isph::weakly_compressible_sound_speed(0.0, 2.0, 9.81, 1.0, 0.01) == 20.0);
   CHECK(isph::weakly_compressible_sound_speed(30.0, 2.0, 9.81, 1.0, 0.01) == 30.0);
   CHECK(std::abs(isph::weakly_compressible_sound_speed(0.0, 0.0, 9.81, 0.5, 0.01) - 10 * std::sqrt(9.81)) < 1e-12);
+  // No gravity and no expected speed: no default c0 (it would be 0, and the equation of state singular).
+  CHECK_THROWS_AS(isph::weakly_compressible_sound_speed(0.0, 0.0, 0.0, 0.5, 0.01), isph::InputError);
 }
