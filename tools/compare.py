@@ -100,20 +100,26 @@ def plot_probes(plt, out, labels, series):
 
 
 def plot_fields(plt, out, labels, runs, time):
-    """The fluid particles coloured by pressure in the frame nearest `time`, the runs side by side on one colour
-    scale (up to the 99th percentile of either run's pressure)."""
-    fig, axes = plt.subplots(1, len(runs), figsize=(6.5 * len(runs), 3.2), squeeze=False)
+    """The fluid particles coloured by pressure in the frame nearest `time`, the runs one above the other on one
+    colour scale (up to the 99th percentile of any run's pressure)."""
     frames = [isph_io.load_frame(isph_io.nearest_frame(run, time)) for run in runs]
     vmax = max(np.percentile(fr["pressure"][fr["kind"] == 0], 99) for fr in frames)
-    for ax, label, fr in zip(axes[0], labels, frames):
+    # Show the walls up to a little above the highest fluid particle of any run, not the whole (lidded) tank.
+    top = max(fr["position"][fr["kind"] == 0, 1].max() for fr in frames)
+    bottom = min(fr["position"][:, 1].min() for fr in frames)
+    width = np.ptp(np.concatenate([fr["position"][:, 0] for fr in frames]))
+    height = top + 0.1 * (top - bottom) - bottom
+    fig, axes = plt.subplots(len(runs), 1, figsize=(9, 1.0 + len(runs) * 8.0 * height / width), squeeze=False)
+    for ax, label, fr in zip(axes[:, 0], labels, frames):
         fluid = fr["kind"] == 0
         x = fr["position"]
         ax.scatter(x[~fluid, 0], x[~fluid, 1], s=0.3, c="0.6", linewidths=0)
         im = ax.scatter(x[fluid, 0], x[fluid, 1], s=0.8, c=fr["pressure"][fluid], cmap="viridis", vmin=0,
                         vmax=vmax, linewidths=0)
         ax.set_aspect("equal")
-        ax.set_title(f"{label}, t = {fr['time']:.2f} s")
-    fig.colorbar(im, ax=axes[0].tolist(), label="pressure (Pa)")
+        ax.set_ylim(bottom, bottom + height)
+        ax.set_title(f"{label}, t = {fr['time']:.2f} s", fontsize=9)
+    fig.colorbar(im, ax=axes[:, 0].tolist(), label="pressure (Pa)")
     report_helpers.save(fig, os.path.join(out, f"pressure_field_{time:g}.png"), dpi=100)
 
 
