@@ -65,17 +65,24 @@ def wetting_time(t, p, scale):
     return float(t[np.argmax(wet)])
 
 
+def crossing_time(t, p, level):
+    """The first time the piecewise-linear signal through (t, p) reaches `level` (p[0] below it)."""
+    k = int(np.argmax(p >= level))
+    return float(t[k - 1] + (level - p[k - 1]) / (p[k] - p[k - 1]) * (t[k] - t[k - 1]))
+
+
 def impact_scores(t, p, start, duration):
-    """Peak (Pa), rise time (s, from 10% to 90% of the peak on the rising edge) and impulse (Pa s, trapezoidal
-    integral of p) of the impact window [start, start + duration]."""
+    """Peak (Pa), rise time (s: from 10% to 90% of the peak on the rising edge, the crossings interpolated linearly
+    between samples, from the last dry sample on, so that a rise within one step reads as a fraction of it) and
+    impulse (Pa s, trapezoidal integral of p) of the impact window [start, start + duration]."""
     k = (t >= start) & (t <= start + duration)
     tw, pw = t[k], p[k]
     peak_at = int(np.argmax(pw))
     peak = float(pw[peak_at])
-    rising = pw[: peak_at + 1]
-    t10 = tw[np.argmax(rising >= 0.1 * peak)]
-    t90 = tw[np.argmax(rising >= 0.9 * peak)]
-    return {"start_s": start, "peak_pa": peak, "peak_time_s": float(tw[peak_at]), "rise_time_s": float(t90 - t10),
+    first = int(np.flatnonzero(k)[0])
+    edge = slice(max(first - 1, 0), first + peak_at + 1)  # the last dry sample to the peak
+    rise = crossing_time(t[edge], p[edge], 0.9 * peak) - crossing_time(t[edge], p[edge], 0.1 * peak)
+    return {"start_s": start, "peak_pa": peak, "peak_time_s": float(tw[peak_at]), "rise_time_s": rise,
             "impulse_pa_s": float(np.trapz(pw, tw))}
 
 
