@@ -9,13 +9,30 @@
 
 namespace isph {
 
+namespace {
+
+/// The largest speed a case sets directly: initial fluid velocities, wall velocities at t = 0 (a Couette plate), and
+/// the maximum speed |f| H^2 / (8 nu) of a plane Poiseuille flow driven by the body force f across the fluid's height
+/// H. Used for c0 only when there is no gravity to set it (weakly_compressible_sound_speed).
+template <int Dim>
+double imposed_speed(ParticleSystem<Dim>& s) {
+  WallMotion<Dim> start;
+  wall_motion(s, 0.0, start);
+  double u = s.nu > 0.0 ? s.body_force.norm() * s.fluid_height * s.fluid_height / (8.0 * s.nu) : 0.0;
+  for (std::size_t i = 0; i < s.n_owned(); ++i)
+    u = std::max(u, is_wall(s.particles.kind[i]) ? start.velocity[i].norm() : s.particles.velocity[i].norm());
+  return s.comm.max(u);
+}
+
+}  // namespace
+
 template <int Dim>
 WeaklyCompressibleScheme<Dim>::WeaklyCompressibleScheme(const Case& c, ParticleSystem<Dim>& system, StageLog& log)
     : case_(c),
       s_(system),
       eos_(c.wcsph.equation_of_state, system.rho0,
            weakly_compressible_sound_speed(c.wcsph.sound_speed, c.wcsph.expected_max_speed, system.gravity.norm(),
-                                           system.fluid_height, system.dx)),
+                                           system.fluid_height, system.dx, imposed_speed(system))),
       log_(log),
       stages_{log.add("equation_of_state", "isphEOS"), log.add("rates", "isphRates"),
               log.add("half_step", "isphHalfStep"), log.add("full_step", "isphFullStep")} {}

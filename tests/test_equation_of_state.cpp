@@ -30,6 +30,8 @@ TEST_CASE("equation of state: density(pressure(rho)) = rho, p(rho0) = 0, dp/drho
   CHECK(isph::weakly_compressible_sound_speed(0.0, 2.0, 9.81, 1.0, 0.01) == 20.0);
   CHECK(isph::weakly_compressible_sound_speed(30.0, 2.0, 9.81, 1.0, 0.01) == 30.0);
   CHECK(std::abs(isph::weakly_compressible_sound_speed(0.0, 0.0, 9.81, 0.5, 0.01) - 10 * std::sqrt(9.81)) < 1e-12);
-  // No gravity and no expected speed: no default c0 (it would be 0, and the equation of state singular).
+  // No gravity: the speed the case imposes; and with none, no default c0 (it would be 0, the equation of state
+  // singular).
+  CHECK(isph::weakly_compressible_sound_speed(0.0, 0.0, 0.0, 0.5, 0.01, 2.5e-5) == 10 * 2.5e-5);
   CHECK_THROWS_AS(isph::weakly_compressible_sound_speed(0.0, 0.0, 0.0, 0.5, 0.01), isph::InputError);
 }

@@ -171,8 +171,9 @@ void declare_keys(V& v, Case& c) {
            c.wcsph.sound_speed, Allowed::non_negative("0: 10 x the expected maximum speed"));
   v.number({"wcsph", "expected_max_speed",
             "Expected largest flow speed U (m/s), used only to set c0. 0 means sqrt(2 \\|g\\| H), where H is the "
-            "vertical extent of the initial fluid (at least dx); without gravity there is no such default, and a case "
-            "without `sound_speed` must set this. Both weakly compressible schemes."},
+            "vertical extent of the initial fluid (at least dx); without gravity, the largest speed the case imposes "
+            "(initial fluid and wall velocities, and \\|f\\| H^2 / (8 nu) for a body force f), and an error if there "
+            "is none. Both weakly compressible schemes."},
            c.wcsph.expected_max_speed, Allowed::non_negative("0: sqrt(2 g H)"));
   v.number({"wcsph", "artificial_viscosity", "alpha of Monaghan's artificial viscosity (book eq. 1-18). WCSPH only."},
            c.wcsph.artificial_viscosity, Allowed::range(0.0, 2.0));

@@ -37,16 +37,17 @@ double EquationOfState::local_sound_speed(double rho) const {
 }
 
 double weakly_compressible_sound_speed(double sound_speed, double expected_max_speed, double gravity,
-                                       double fluid_height, double dx) {
+                                       double fluid_height, double dx, double imposed_speed) {
   if (sound_speed > 0.0) return sound_speed;
   double u_max = expected_max_speed;
   if (!(u_max > 0.0)) u_max = std::sqrt(2.0 * gravity * std::max(fluid_height, dx));
-  // Without gravity the default rule gives c0 = 0, for which the equation of state has no inverse (B = 0): a case
-  // error to report, not a run to start (a channel flow driven by a body force or a moving plate).
+  if (!(u_max > 0.0)) u_max = imposed_speed;
+  // Still nothing: c0 = 0, for which the equation of state has no inverse (B = 0); a case error to report, not a
+  // run to start.
   if (!(u_max > 0.0))
     throw InputError(
-        "wcsph.sound_speed: the default c0 = 10 sqrt(2 |g| H) is zero without gravity; set wcsph.sound_speed, or "
-        "wcsph.expected_max_speed to the largest flow speed expected");
+        "wcsph.sound_speed: no default c0 for a case without gravity, moving walls, body force or initial velocity; "
+        "set wcsph.sound_speed, or wcsph.expected_max_speed to the largest flow speed expected");
   return 10.0 * u_max;
 }
 

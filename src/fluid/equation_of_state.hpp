@@ -40,8 +40,10 @@ class EquationOfState {
 
 /// The sound speed c0 of a weakly compressible run: `sound_speed` if positive, else 10 U with U =
 /// `expected_max_speed` if positive, else U = sqrt(2 |g| H) (the speed of a column of height H falling, book
-/// section 1.3.1), H the initial fluid height, at least dx.
+/// section 1.3.1), H the initial fluid height, at least dx; without gravity U = `imposed_speed`, the largest speed the
+/// case sets (initial fluid and wall velocities, the Poiseuille speed of a body force). Throws InputError when that
+/// leaves U = 0.
 double weakly_compressible_sound_speed(double sound_speed, double expected_max_speed, double gravity,
-                                       double fluid_height, double dx);
+                                       double fluid_height, double dx, double imposed_speed = 0.0);
 
 }  // namespace isph
