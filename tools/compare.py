@@ -143,9 +143,13 @@ def print_table(results, labels):
     for name in results[labels[0]]["temporal_noise"]:
         print(f"{'temporal noise ' + name:32s}" + "".join(f"{results[l]['temporal_noise'][name]:16.3e}" for l in labels))
     for name in results[labels[0]]["impacts"]:
+        impacts = [results[l]["impacts"][name] for l in labels]
+        if not any(impacts):
+            continue
+        print(f"{'impacts ' + name + ' (count)':32s}" + "".join(f"{len(i):16d}" for i in impacts))
         for key, text in (("peak_pa", "peak (Pa)"), ("rise_time_s", "rise time (s)"), ("impulse_pa_s", "impulse (Pa s)")):
-            row = [results[l]["impacts"].get(name, {}).get(key, float("nan")) for l in labels]
-            print(f"{'impact ' + name + ' ' + text:32s}" + "".join(f"{v:16.4g}" for v in row))
+            row = [i[0][key] if i else float("nan") for i in impacts]
+            print(f"{'first impact ' + name + ' ' + text:32s}" + "".join(f"{v:16.4g}" for v in row))
     at_rest = all(results[l]["at_rest"] for l in labels)
     for key in ["spatial_noise"] + (["hydrostatic_l2"] if at_rest else []) + ["wall_seconds", "steps", "mean_dt"]:
         print(f"{key.replace('_', ' '):32s}" + "".join(f"{results[l][key]:16.4g}" for l in labels))

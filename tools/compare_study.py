@@ -14,7 +14,8 @@ with matplotlib, DIR/metric_sensitivity.png, and prints the tables docs/compare.
   2. the spatial noise of the exact hydrostatic field rho g (H - y) on the particles of a still tank (--hydrostatic):
      the previous Shepard-average metric against the linear-fit metric (the review's 1.1e-3);
   3. the temporal noise of every run and its ratio to the reference run for cut-offs from 1/4 to 8 times the default
-     2 sqrt(g/H), and for impact windows of 10, 20 and 50 ms.
+     2 sqrt(g/H), for impact windows of 10, 20 and 50 ms, and for impact levels of 2, 3 and 5 rho g H (and none: only
+     the wetting impacts).
 """
 import argparse
 import json
@@ -49,6 +50,13 @@ def old_pass_through(frequency, dt=6e-5, duration=1.5):
     inner = (t > OLD_WINDOW) & (t < duration - OLD_WINDOW)
     kept = old_moving_average(t, p, OLD_WINDOW)[inner]
     return float(np.sqrt(np.mean(kept ** 2) / np.mean(p[inner] ** 2)))
+
+
+def old_temporal_noise(run, scale):
+    """The previous metric on a run: per probe, the RMS over the samples of p minus its 0.02 s moving average, / scale."""
+    t, probes = compare_metrics.probe_series(run)
+    return {name: float(np.sqrt(np.mean((p - old_moving_average(t, p, OLD_WINDOW)) ** 2)) / scale)
+            for name, p in probes.items()}
 
 
 def new_pass_through(frequency, cutoff, rate=8000.0, duration=1.5):
@@ -87,19 +95,18 @@ def hydrostatic_field_noise(run):
         frame, h, scale)}
 
 
-def sensitivity(runs, labels, scale, cutoffs, default_fc, durations):
-    """Temporal noise of every run per probe for each cut-off (default impact window) and each impact window (default
-    cut-off `default_fc`)."""
+def sensitivity(runs, labels, scale, default_fc, cutoffs, durations, levels):
+    """Temporal noise of every run per probe: for each cut-off, each impact window and each impact level, the other two
+    choices at their defaults."""
     series = [compare_metrics.probe_series(run) for run in runs]
-    by_cutoff = {}
-    for fc in cutoffs:
-        noise, _ = compare_metrics.temporal_metrics(series, scale, fc, compare.IMPACT_DURATION)
-        by_cutoff[f"{fc:.4g}"] = {label: n["temporal_noise"] for label, n in zip(labels, noise)}
-    by_duration = {}
-    for duration in durations:
-        noise, _ = compare_metrics.temporal_metrics(series, scale, default_fc, duration)
-        by_duration[f"{duration:g}"] = {label: n["temporal_noise"] for label, n in zip(labels, noise)}
-    return by_cutoff, by_duration
+
+    def noise(fc, duration, level):
+        results, _ = compare_metrics.temporal_metrics(series, scale, fc, duration, level)
+        return {label: r["temporal_noise"] for label, r in zip(labels, results)}
+
+    return ({f"{fc:.4g}": noise(fc, compare.IMPACT_DURATION, compare_metrics.IMPACT_LEVEL) for fc in cutoffs},
+            {f"{d:g}": noise(default_fc, d, compare_metrics.IMPACT_LEVEL) for d in durations},
+            {f"{a:g}": noise(default_fc, compare.IMPACT_DURATION, a) for a in levels})
 
 
 def print_sensitivity(title, table, labels, reference):
@@ -158,7 +165,7 @@ def main():
     _, windows = compare_metrics.temporal_metrics([compare_metrics.probe_series(r) for r in runs], scale, default_fc,
                                                   compare.IMPACT_DURATION)
     reference_run = runs[args.labels.index(args.reference)]
-    peaks = {p: residual_peak_frequency(reference_run, p, default_fc, w) for p, w in
+    peaks = {p: residual_peak_frequency(reference_run, p, default_fc, (w["from_s"], w["to_s"])) for p, w in
              windows["noise_windows_s"].items()}
     frequencies = sorted(set([5.0, 10.0, 20.0, 40.0, 80.0] + [round(f, 1) for f in peaks.values()]))
     study["pass_through"] = {f"{f:g}": {"old_moving_average": old_pass_through(f),
@@ -169,14 +176,22 @@ def main():
     for f, v in study["pass_through"].items():
         print(f"  {f:>6s} Hz: moving average 0.02 s {v['old_moving_average']:.3f}, "
               f"Butterworth at {default_fc:.1f} Hz {v['new_lowpass']:.4f}")
+    study["old_temporal_noise"] = {label: old_temporal_noise(run, scale) for label, run in zip(args.labels, runs)}
+    print("previous metric (0.02 s moving average, RMS over samples):")
+    for label, noise in study["old_temporal_noise"].items():
+        print(f"  {label}: " + " ".join(f"{p} {v:.3f}" for p, v in noise.items()))
     if args.hydrostatic:
         study["hydrostatic_exact_field"] = hydrostatic_field_noise(args.hydrostatic)
         print("spatial noise of the exact hydrostatic field:", study["hydrostatic_exact_field"])
-    by_cutoff, by_duration = sensitivity(runs, args.labels, scale, cutoffs, default_fc, [0.01, compare.IMPACT_DURATION, 0.05])
+    by_cutoff, by_duration, by_level = sensitivity(runs, args.labels, scale, default_fc, cutoffs,
+                                                   [0.01, compare.IMPACT_DURATION, 0.05], [2.0, 3.0, 5.0, 1e9])
     study["temporal_noise_by_cutoff_hz"] = by_cutoff
     study["temporal_noise_by_impact_duration_s"] = by_duration
+    study["temporal_noise_by_impact_level"] = by_level
     print_sensitivity("temporal noise by cut-off (Hz):", by_cutoff, args.labels, args.reference)
     print_sensitivity("temporal noise by impact window (s):", by_duration, args.labels, args.reference)
+    print_sensitivity("temporal noise by impact level (rho g H; 1e9: wetting impacts only):", by_level, args.labels,
+                      args.reference)
     os.makedirs(args.out, exist_ok=True)
     with open(os.path.join(args.out, "metric_study.json"), "w") as f:
         json.dump(study, f, indent=2)

@@ -34,10 +34,12 @@ def check_schema(metrics):
             if key not in m:
                 fail(f"metrics.json: {scheme}.{key} missing")
         # The dam break's probes p1..p4 (cases/dam_break.yaml) must each have a temporal noise and, being dry at the
-        # start, an impact.
+        # start, at least the impact that wets them.
         for key in ("temporal_noise", "impacts"):
             if sorted(m[key]) != ["p1", "p2", "p3", "p4"]:
                 fail(f"{scheme}.{key} has probes {sorted(m[key])}, expected p1..p4")
+        if not all(len(impacts) >= 1 for impacts in m["impacts"].values()):
+            fail(f"{scheme}: a probe has no wetting impact: {m['impacts']}")
         values = [m["wall_seconds"], m["mean_dt"], m["spatial_noise"], *m["temporal_noise"].values()]
         if not all(math.isfinite(v) and v >= 0.0 for v in values):
             fail(f"{scheme}: a metric is negative or not finite: {m}")
@@ -55,9 +57,9 @@ def check_schema(metrics):
     # The default cut-off 2 sqrt(g/H) and a noise window after every impact window, inside the run.
     if not abs(d["cutoff_hz"] - 2.0 * math.sqrt(9.81 / 0.3)) < 1e-9:
         fail(f"definitions.cutoff_hz = {d['cutoff_hz']}, expected 2 sqrt(g/H)")
-    for probe, (start, end) in d["noise_windows_s"].items():
-        if not start < end:
-            fail(f"the noise window of {probe} is empty: {start} .. {end}")
+    for probe, window in d["noise_windows_s"].items():
+        if not window["duration_s"] > 0.0:
+            fail(f"the noise window of {probe} is empty: {window}")
 
 
 def check_outputs(root, log):
@@ -67,7 +69,7 @@ def check_outputs(root, log):
     if len(fields) < 1:
         fail("no pressure_field_<t>.png written")
     table = open(log).read()
-    for row in ("spatial noise", "temporal noise p1", "impact p1 peak"):
+    for row in ("spatial noise", "temporal noise p1", "first impact p1 peak"):
         if row not in table:
             fail(f"the metric table was not printed (no row '{row}')")
 
@@ -104,7 +106,9 @@ def check_temporal_metric_on_known_noise():
         measured = result["temporal_noise"]["p"]
         if not abs(measured - expected) < 0.03 * expected:
             fail(f"temporal metric on a known {what} of RMS {expected} rho g H returned {measured:.4f}")
-        peak = result["impacts"]["p"]["peak_pa"] / RHO_G_H
+        if len(result["impacts"]["p"]) != 1:
+            fail(f"{len(result['impacts']['p'])} impacts found in the synthetic {what} run, which has one")
+        peak = result["impacts"]["p"][0]["peak_pa"] / RHO_G_H
         # The impact's peak, 10 rho g H, as sampled: the nearest sample lies within dt/2 of the apex of the 4 ms
         # flanks, so up to 10 dt/(2 x 4 ms) below it; plus the smooth signal and the noise (within 0.3 rho g H).
         slack = 10.0 * np.diff(run[0]).max() / 8e-3 + 0.3
@@ -158,8 +162,9 @@ def check_claims(metrics):
         if not isph["spatial_noise"] < other["spatial_noise"]:
             fail(f"ISPH spatial noise {isph['spatial_noise']:.3e} is not below {name}'s {other['spatial_noise']:.3e}")
     # Temporal: the Riemann solver's dissipation damps the acoustic ringing that WCSPH's artificial viscosity
-    # (alpha = 0.02) leaves: measured at dx = 20 mm the Riemann temporal noise is 0.38-0.64x WCSPH's at the four probes
-    # (0.27-0.56x at dx = 10 mm, docs/compare.md); "smaller at every probe" leaves a margin of 1.5x.
+    # (alpha = 0.02) leaves: measured at dx = 20 mm (to 0.6 s) the Riemann temporal noise is 0.33-0.62x WCSPH's at the
+    # four probes, and 0.32-0.92x at dx = 5 mm to 1.5 s (docs/compare.md); "smaller at every probe" leaves a margin of
+    # 1.6x here.
     for probe, noise in wcsph["temporal_noise"].items():
         if not riemann["temporal_noise"][probe] < noise:
             fail(f"Riemann-SPH temporal noise at {probe} {riemann['temporal_noise'][probe]:.3e} is not below "
