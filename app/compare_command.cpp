@@ -44,16 +44,22 @@ int run_compare(const CommandLine& cl) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
 
-  RunOptions options;
-  options.print_config = false;
+  std::vector<RunOptions> options(cases.size());
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    options[k].print_config = false;
+    options[k].out_dir = root + "/" + cl.schemes[k];
+    // The -ppe_ options are given for the ISPH run; the weakly compressible runs check them without a warning.
+    options[k].warn_unused_ppe_options = cl.schemes[k] == "isph";
+  }
+  // Every run is checked before any starts: a refused comparison leaves every directory as it was, and a refusal does
+  // not come after a finished run whose earlier results it replaced.
+  for (std::size_t k = 0; k < cases.size(); ++k) check_simulation(cases[k], options[k]);
   std::string runs, labels;
   for (std::size_t k = 0; k < cases.size(); ++k) {
-    const std::string& scheme = cl.schemes[k];
-    options.out_dir = root + "/" + scheme;
-    if (rank == 0) std::cout << "# compare: " << scheme << " run into " << options.out_dir << std::endl;
-    run_simulation(cases[k], options);
-    runs += " " + quote(options.out_dir);
-    labels += " " + scheme;
+    if (rank == 0) std::cout << "# compare: " << cl.schemes[k] << " run into " << options[k].out_dir << std::endl;
+    run_simulation(cases[k], options[k]);
+    runs += " " + quote(options[k].out_dir);
+    labels += " " + cl.schemes[k];
   }
 
   if (rank != 0) return exit_ok;

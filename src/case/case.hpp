@@ -1,6 +1,7 @@
 #pragma once
 // A fully resolved case: every key of the case-file schema (docs/case-files.md) with its value or default.
 // Produced by read_case(), printed at start and saved as out/<name>/config.yaml by case_to_yaml().
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -81,6 +82,7 @@ struct Case {
     static double default_threshold(int dimension) { return dimension == 2 ? 1.5 : 2.4; }
     double threshold = default_threshold(2);  ///< div(r) below this flags a surface particle
     bool scan = true;                         ///< Marrone et al. (2010) umbrella scan after the div(r) test
+    double surface_offset = 0.5;              ///< depth of a surface particle's centre below the free surface, in dx
   } free_surface;
 
   struct PressureSolver {
@@ -89,6 +91,8 @@ struct Case {
     int max_iterations = 1000;
     /// Steps one BoomerAMG hierarchy serves before it is rebuilt (1: every step); see PressureSolver.
     int reuse_preconditioner = 5;
+    /// alpha of the density-invariance source alpha rho0 (C_i / C0 - 1) / dt^2 (Asai et al. 2012)
+    double density_relaxation = 0.05;
   } pressure_solver;
 
   struct Collision {
@@ -98,7 +102,7 @@ struct Case {
   } collision;
 
   struct Shifting {
-    bool enabled = false;
+    bool enabled = true;
     double coefficient = 2.0;         ///< A in D = A h |u| dt
     double max_shift = 0.1;           ///< cap on a shift per step, in units of dx
     double tensile_correction = 0.2;  ///< R of Lind et al.'s tensile term (0 disables)
@@ -130,6 +134,7 @@ struct Case {
   struct Domain {
     std::vector<double> min, max;  ///< particles must stay inside; default: geometry bounds plus a margin
     bool given = false;
+    std::string at;                ///< "file:line" of domain.min, for messages
     std::string outside = "stop";  ///< a fluid particle leaving the domain: stop the run, or delete it and go on
   } domain;
 
@@ -151,6 +156,12 @@ struct Override {
   std::string path;
   std::string value;
 };
+
+/// Size limit of a case file (docs/usage.md, "Limits"). The largest case in cases/ is 3 KB, and 1 MiB holds 25 000
+/// probes; yaml-cpp holds over 100 bytes per byte of such a file, and a full 1 MiB of probes is read and checked in
+/// about 2 s and 140 MB (tests/integration/hostile_input.sh measures it), where the 30 MB file of the issue took
+/// 70 s and 4.7 GB.
+constexpr std::size_t case_file_limit = std::size_t{1} << 20;
 
 /// Read and validate a case file, applying overrides first. Throws InputError naming file:line, key and value.
 Case read_case(const std::string& path, const std::vector<Override>& overrides = {});

@@ -143,6 +143,13 @@ void declare_keys(V& v, Case& c) {
   v.boolean(
       {"free_surface", "scan", "Whether to run the umbrella scan of Marrone et al. (2010) after the div(r) test."},
       c.free_surface.scan);
+  v.number({"free_surface", "surface_offset",
+            "Depth of a surface particle's centre below the free surface, in units of dx: a particle stands for a "
+            "volume dx^dim, so the surface of the water lies half a spacing above the top particles. The ISPH "
+            "scheme gives a surface particle the pressure at that depth, rho0 d (g - a) . (-n), with a its "
+            "acceleration and n the outward normal, so that p = 0 holds on the surface itself (docs/theory.md); "
+            "0 puts p = 0 on the particle centres."},
+           c.free_surface.surface_offset, Allowed::range(0.0, 1.0));
 
   v.number({"pressure_solver", "rtol", "Relative tolerance of the KSP (PETSc `rtol`)."}, c.pressure_solver.rtol,
            Allowed::range(1e-15, 0.1));
@@ -158,6 +165,13 @@ void declare_keys(V& v, Case& c) {
              "meets the same tolerance either way; the default was chosen by measurement "
              "([benchmarks.md](benchmarks.md))."},
             c.pressure_solver.reuse_preconditioner, 1, 1000);
+  v.number({"pressure_solver", "density_relaxation",
+            "alpha of the density-invariance source added to the divergence source of the pressure equation, "
+            "alpha rho0 (C_i / C0 - 1) / dt^2 (Asai et al. 2012), with C_i the kernel sum of a particle and C0 its "
+            "value on the undisturbed lattice: a particle set that has drifted from uniform volume is pushed back "
+            "towards it, a fraction alpha of the error per step. Applied to particles whose support holds no "
+            "surface particle; 0 turns it off."},
+           c.pressure_solver.density_relaxation, Allowed::range(0.0, 1.0));
 
   // The weakly compressible schemes (wcsph and riemann) share the equation of state, the sound speed, the laminar
   // viscosity and the acoustic time-step limit; artificial viscosity and delta-SPH are WCSPH's own dissipation.
@@ -384,6 +398,28 @@ class ValueOf {
   const std::string& path_;
 };
 
+/// Finds one key's range.
+class RangeOf {
+ public:
+  explicit RangeOf(const std::string& path) : path_(path) {}
+  void number(const Key& k, double&, const Allowed& a) {
+    if (full_key(k) == path_ && a.kind == Allowed::Kind::range) found = true, lo = a.lo, hi = a.hi;
+  }
+  void integer(const Key& k, int&, std::int64_t l, std::int64_t h) {
+    if (full_key(k) == path_) found = true, lo = static_cast<double>(l), hi = static_cast<double>(h);
+  }
+  void boolean(const Key&, bool&) {}
+  void choice(const Key&, std::string&, const std::vector<std::string>&) {}
+  template <class T>
+  void fallback(T&, T) {}
+
+  bool found = false;
+  double lo = 0.0, hi = 0.0;
+
+ private:
+  const std::string& path_;
+};
+
 }  // namespace
 
 void read_declared_keys(YamlMapReader& root, Case& c, std::map<std::string, YamlMapReader>& sections) {
@@ -402,6 +438,14 @@ std::vector<DeclaredKey> declared_keys() {
   Case defaults;
   declare_keys(documenter, defaults);
   return documenter.keys;
+}
+
+std::pair<double, double> declared_range(const std::string& path) {
+  RangeOf range(path);
+  Case defaults;
+  declare_keys(range, defaults);
+  ISPH_VERIFY(range.found, "'" << path << "' is not a declared key with a range");
+  return {range.lo, range.hi};
 }
 
 std::string declared_key_value(const Case& c, const std::string& path) {
