@@ -24,6 +24,7 @@
 #include "isph/version.hpp"
 #include "solvers/isph_scheme.hpp"
 #include "solvers/pressure_solver.hpp"
+#include "solvers/riemann_scheme.hpp"
 #include "solvers/time_step.hpp"
 #include "solvers/wcsph_scheme.hpp"
 #include "system/particle_checks.hpp"
@@ -50,6 +51,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 template <int Dim>
 std::unique_ptr<Scheme<Dim>> make_scheme(const Case& c, ParticleSystem<Dim>& system, StageLog& log) {
   if (c.scheme == "wcsph") return std::make_unique<WcsphScheme<Dim>>(c, system, log);
+  if (c.scheme == "riemann") return std::make_unique<RiemannScheme<Dim>>(c, system, log);
   return std::make_unique<IsphScheme<Dim>>(c, system, log);
 }
 
@@ -64,14 +66,14 @@ class Simulation {
         neighbours_stage_(log_.add("neighbours", "isphNeighbours")),
         scheme_(make_scheme<Dim>(c, system_, log_)),
         output_stage_(log_.add("output", "isphOutput")) {
-    // The WCSPH scheme has no pressure solver, but a -ppe_ option given to it is checked all the same: a bad option
-    // is refused whichever scheme the case chose (docs/usage.md), and `isph compare` hands the same options to both.
-    if (c.scheme == "wcsph") {
+    // The weakly compressible schemes have no pressure solver, but a -ppe_ option given to them is checked all the
+    // same: a bad option is refused whichever scheme the case chose (docs/usage.md), and `isph compare` hands the same
+    // options to every run.
+    if (c.scheme != "isph") {
       PressureSolver check(system_.comm.comm(), c.pressure_solver);
       if (options.warn_unused_ppe_options && ppe_options_given() && system_.comm.is_root())
-        std::cerr << "isph: warning: scheme wcsph has no pressure solver: the -ppe_ options were checked but have "
-                     "no effect"
-                  << std::endl;
+        std::cerr << "isph: warning: scheme " << c.scheme
+                  << " has no pressure solver: the -ppe_ options were checked but have no effect" << std::endl;
     }
     const bool restart = !options.restart.empty();
     if (restart) restore(options.restart);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "fluid/equation_of_state.hpp"
 
 TEST_CASE("equation of state: density(pressure(rho)) = rho, p(rho0) = 0, dp/drho = c0^2", "[eos]") {
@@ -20,8 +21,17 @@ TEST_CASE("equation of state: density(pressure(rho)) = rho, p(rho0) = 0, dp/drho
     const double h = 1e-4 * rho0;
     const double slope = (eos.pressure(rho0 + h) - eos.pressure(rho0 - h)) / (2 * h);
     CHECK(std::abs(slope - c0 * c0) < 1e-6 * c0 * c0);
+    // The local sound speed (the Riemann solver's c_i) is sqrt(dp/drho) away from rho0 too; same difference step.
+    for (const double r : {0.97 * rho0, 1.03 * rho0}) {
+      const double local = (eos.pressure(r + h) - eos.pressure(r - h)) / (2 * h);
+      CHECK(std::abs(eos.local_sound_speed(r) * eos.local_sound_speed(r) - local) < 1e-6 * c0 * c0);
+    }
   }
   CHECK(isph::weakly_compressible_sound_speed(0.0, 2.0, 9.81, 1.0, 0.01) == 20.0);
   CHECK(isph::weakly_compressible_sound_speed(30.0, 2.0, 9.81, 1.0, 0.01) == 30.0);
   CHECK(std::abs(isph::weakly_compressible_sound_speed(0.0, 0.0, 9.81, 0.5, 0.01) - 10 * std::sqrt(9.81)) < 1e-12);
+  // No gravity: the speed the case imposes; and with none, no default c0 (it would be 0, the equation of state
+  // singular).
+  CHECK(isph::weakly_compressible_sound_speed(0.0, 0.0, 0.0, 0.5, 0.01, 2.5e-5) == 10 * 2.5e-5);
+  CHECK_THROWS_AS(isph::weakly_compressible_sound_speed(0.0, 0.0, 0.0, 0.5, 0.01), isph::InputError);
 }

@@ -30,11 +30,24 @@ double EquationOfState::density(double p) const {
   return rho0_ * std::pow(std::max(1.0 + p / b, 1e-3), 1.0 / tait_gamma);
 }
 
+double EquationOfState::local_sound_speed(double rho) const {
+  if (type_ == Type::linear) return c0_;
+  // dp/drho = B gamma (rho/rho0)^(gamma-1) / rho0 = c0^2 (rho/rho0)^(gamma-1).
+  return c0_ * std::pow(rho / rho0_, 0.5 * (tait_gamma - 1.0));
+}
+
 double weakly_compressible_sound_speed(double sound_speed, double expected_max_speed, double gravity,
-                                       double fluid_height, double dx) {
+                                       double fluid_height, double dx, double imposed_speed) {
   if (sound_speed > 0.0) return sound_speed;
   double u_max = expected_max_speed;
   if (!(u_max > 0.0)) u_max = std::sqrt(2.0 * gravity * std::max(fluid_height, dx));
+  if (!(u_max > 0.0)) u_max = imposed_speed;
+  // Still nothing: c0 = 0, for which the equation of state has no inverse (B = 0); a case error to report, not a
+  // run to start.
+  if (!(u_max > 0.0))
+    throw InputError(
+        "wcsph.sound_speed: no default c0 for a case without gravity, moving walls, body force or initial velocity; "
+        "set wcsph.sound_speed, or wcsph.expected_max_speed to the largest flow speed expected");
   return 10.0 * u_max;
 }
 
