@@ -164,12 +164,13 @@ def check_dam_break(directory, x_wall):
         if int(fluid.sum()) != n_fluid or not np.array_equal(d["id"], first["id"]):
             fail(f"{path}: particle count or ids changed ({int(fluid.sum())} fluid, expected {n_fluid})")
         x = d["position"][fluid]
-        # Nothing leaves the tank: no fluid particle centre beyond the first layer of wall particles, which sits dx/2
-        # outside the wall faces x = 0, x = x_wall, y = 0. (Centres may come closer than dx/2 to a face in an impact:
-        # the collision model only stops approach within 0.8 dx of a wall particle.)
-        if x[:, 0].min() < -0.5 * dx or x[:, 0].max() > x_wall + 0.5 * dx or x[:, 1].min() < -0.5 * dx:
-            fail(f"{path}: a fluid particle is outside the tank: x in [{x[:, 0].min()}, {x[:, 0].max()}],"
-                 f" y min {x[:, 1].min()}")
+        # Nothing goes through a wall: no fluid centre more than 0.1 dx behind the faces x = 0, x = x_wall, y = 0
+        # (the ISPH-core issue's target; the wall contact constraint, src/boundary/wall_contact.cpp, keeps centres
+        # on the fluid side of the faces, the pair collision model alone let them reach the first wall layer).
+        tol = 0.1 * dx
+        if x[:, 0].min() < -tol or x[:, 0].max() > x_wall + tol or x[:, 1].min() < -tol:
+            fail(f"{path}: a fluid particle is behind a wall face by more than 0.1 dx: x in "
+                 f"[{x[:, 0].min()}, {x[:, 0].max()}], y min {x[:, 1].min()}")
         fronts.append(x[:, 0].max())
     fronts = np.array(fronts)
     # The surge front advances monotonically until it reaches the far wall; allow one particle spacing of

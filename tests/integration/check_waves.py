@@ -94,7 +94,11 @@ def check_motion(fs, expected, what):
     print(f"{what}: displacement matches the prescribed motion in every frame (worst {worst:.2e} m)")
 
 
-def check_no_penetration(fs, points, paddle_x, dx, layers=3):
+# Deepest a fluid centre may sit behind a wall face, in dx (the ISPH-core issue's target; see check_no_penetration).
+PENETRATION_TOLERANCE = 0.1
+
+
+def check_no_penetration(fs, points, paddle_x, dx):
     """No fluid particle through the floor/beach polyline or the paddle face (x = paddle_x(t))."""
     worst_bed, worst_paddle = np.inf, np.inf
     for f in fs:
@@ -102,20 +106,20 @@ def check_no_penetration(fs, points, paddle_x, dx, layers=3):
         dist = waves.polyline_distance(points, x)
         face = x[:, 0] - paddle_x(f["time"])
         worst_bed, worst_paddle = min(worst_bed, dist.min()), min(worst_paddle, face.min())
-        # The beach: -(layers - 1/2) dx, the last of its wall layers. Through the wall means past all of them.
-        # Fluid particles do sink into the first layers of a sloping wall polyline near the shoreline, up to about
-        # 1 dx below the line in the full runs (docs/validation.md reports the depth): the collision model acts pair
-        # by pair and lets a particle slip between two wall particles whose lattice is not aligned with the
-        # fluid's. That is a known defect; this check is that none goes through the whole wall.
-        if dist.min() <= -(layers - 0.5) * dx:
-            fail(f"t = {f['time']:g} s: a fluid particle is {-dist.min():.4f} m below the floor/beach line, "
-                 f"through all {layers} wall layers")
-        # The paddle (a wall_box, aligned with the fluid lattice): -dx/2, the dam-break test's criterion
-        # (check_run.py): a centre beyond the first wall layer, dx/2 behind the face, has gone through it.
-        if face.min() <= -0.5 * dx:
-            fail(f"t = {f['time']:g} s: a fluid particle is {-face.min():.4f} m behind the paddle face")
-    print(f"no penetration: deepest fluid particle {-worst_bed / dx:+.3f} dx below the bed/beach line (its wall "
-          f"layers reach {layers - 0.5} dx), closest {worst_paddle / dx:.3f} dx in front of the paddle face")
+        # The wall contact constraint (src/boundary/wall_contact.cpp) keeps every fluid centre on the fluid side
+        # of the wall faces it is near, the beach polyline and the paddle face alike. The tolerance is the ISPH-core
+        # issue's target, no particle deeper than 0.1 dx (the pair-by-pair collision model alone let particles
+        # sink about 1 dx into a sloping polyline; the constraint's own error is round-off, and a particle that
+        # reaches the constraint's lateral reach of 0.75 dx from the wall particles at a polyline corner may sit
+        # a few hundredths of dx behind the line).
+        if dist.min() < -PENETRATION_TOLERANCE * dx:
+            fail(f"t = {f['time']:g} s: a fluid particle is {-dist.min() / dx:.3f} dx below the floor/beach line "
+                 f"(tolerance {PENETRATION_TOLERANCE} dx)")
+        if face.min() < -PENETRATION_TOLERANCE * dx:
+            fail(f"t = {f['time']:g} s: a fluid particle is {-face.min() / dx:.3f} dx behind the paddle face "
+                 f"(tolerance {PENETRATION_TOLERANCE} dx)")
+    print(f"no penetration: deepest fluid particle {-worst_bed / dx:+.3f} dx below the bed/beach line, closest "
+          f"{worst_paddle / dx:.3f} dx in front of the paddle face (tolerance {PENETRATION_TOLERANCE} dx)")
 
 
 def check_piston(directory):
@@ -205,9 +209,8 @@ def check_sway(directory, length=1.0, height=0.6):
         x = f["position"][f["kind"] == 0] - dd
         margin = min(x[:, 0].min(), length - x[:, 0].max(), x[:, 1].min(), height - x[:, 1].max())
         worst = min(worst, margin)
-        # -dx/2: the first wall layer, dx/2 outside the tank's faces in its own frame (the criterion of the
-        # dam-break test, check_run.py); a particle centre beyond it has gone through the wall.
-        if margin <= -0.5 * dx:
+        # The tank's faces in its own frame, with the tolerance of check_no_penetration.
+        if margin < -PENETRATION_TOLERANCE * dx:
             fail(f"t = {t:g} s: a fluid particle is outside the tank interior (by {-margin:.4f} m)")
     print(f"tank: no fluid particle through a wall in the tank's frame (closest {worst:.4f} m inside a face)")
     if stop > 0 and fs[-1]["time"] > stop + T:
