@@ -371,8 +371,9 @@ def _run_times(runs, total_seconds):
     return L
 
 
-def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs, version, waves_lines=None):
-    L = _introduction(runs, total_seconds, jobs, version) + _summary(results)
+def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs, version, waves_lines=None,
+                   targets_lines=None):
+    L = _introduction(runs, total_seconds, jobs, version) + _summary(results) + (targets_lines or [])
     for case in channel.CASES:
         L += channel_section(case, results[case], runs, out_rel, image_rel, results["lattice"])
     L += standing_wave_section(results["standing_wave"], runs, out_rel, image_rel)

@@ -37,7 +37,19 @@ class Run:
 
 # The water-wave cases (tools/validation/waves.py), each run as its case file is.
 WAVE_RUNS = ("wavemaker", "solitary_slope", "sloshing", "sloshing_violent", "bore")
-GROUPS = ("channel", "standing_wave", "hydrostatic", "waves")
+GROUPS = ("channel", "standing_wave", "hydrostatic", "waves", "impact")
+
+# The dam-break first impact (tools/validation/targets.py): the case to t = 0.6 s (the front reaches the wall at
+# about 0.3 s), at its own spacing, at half the spacing and at half the time step (both time-step numbers halved,
+# so whichever limits dt halves it); and the free fall beside a wall (the ctest fall_beside_wall's case).
+IMPACT_END = ["--set", "time.end=0.6", "--set", "output.probe_interval=0"]
+IMPACT_RUNS = [("dam_break_impact_fine", "cases/dam_break.yaml", IMPACT_END + ["--set", "particle_spacing=0.0025"],
+                "dx = 2.5 mm, to t = 0.6 s"),
+               ("dam_break_impact_dt_half", "cases/dam_break.yaml",
+                IMPACT_END + ["--set", "time.cfl=0.125", "--set", "time.force_number=0.125"],
+                "dt / 2, to t = 0.6 s"),
+               ("dam_break_impact", "cases/dam_break.yaml", IMPACT_END, "the case to t = 0.6 s"),
+               ("fall_beside_wall", "tests/integration/fall_beside_wall.yaml", [], "the ctest's case")]
 
 
 # The shifting study (tools/validation/shifting.py): the same flow with shifting off and on, set explicitly so
@@ -46,11 +58,11 @@ SHIFTING_STANDING = ["--set", "particle_spacing=0.02", "--set", "time.end=3.5"] 
 SHIFTING_HYDROSTATIC = ["--set", "time.end=10", "--set", "time.output_interval=1",   # the ctest hydrostatic_10s_narrow
                         "--set", "geometry.0.max=[0.2, 0.7]", "--set", "geometry.1.max=[0.2, 0.5]",
                         "--set", "probes=[{name: bottom, position: [0.1, 0.0]}]"]
-# The bore and the violent sloshing with shifting off are the case runs themselves (shifting is off by default;
+# The bore and the violent sloshing with shifting on are the case runs themselves (shifting is on by default;
 # tools/validation/waves_report.py checks their config.yaml says so).
 SHIFTING_RUNS = [(f"shifting_{flow}_{state}", case, args + ["--set", f"shifting.enabled={str(state == 'on').lower()}"])
-                 for flow, case, args, states in (("bore", "cases/bore.yaml", [], ("on",)),
-                                                  ("violent", "cases/sloshing_violent.yaml", [], ("on",)),
+                 for flow, case, args, states in (("bore", "cases/bore.yaml", [], ("off",)),
+                                                  ("violent", "cases/sloshing_violent.yaml", [], ("off",)),
                                                   ("standing", "cases/standing_wave.yaml", SHIFTING_STANDING,
                                                    ("off", "on")),
                                                   ("hydrostatic", "cases/hydrostatic.yaml", SHIFTING_HYDROSTATIC,
@@ -69,18 +81,26 @@ def wave_runs():
     return runs
 
 
+STANDING_LONG = ["--set", "time.end=11.5"]
+
+
 def group_of(run):
     """Which group of --only a run belongs to."""
     if run.name in WAVE_RUNS or run.name.startswith("shifting_") or run.name == "wavemaker_fine":
         return "waves"
     if run.name in ("standing_wave", "hydrostatic"):
         return run.name
+    if run.name == "standing_wave_long":
+        return "standing_wave"
+    if run.name in [name for name, _, _, _ in IMPACT_RUNS]:
+        return "impact"
     return "channel"
 
 
 def all_runs(only=None):
     """Every validation run, or those of the groups in `only` (a subset of GROUPS)."""
-    runs = _channel_and_still_runs() + wave_runs()
+    impact = [Run(name, case, args, note=note) for name, case, args, note in IMPACT_RUNS]
+    runs = impact[:1] + _channel_and_still_runs() + wave_runs() + impact[1:]
     if only:
         runs = [r for r in runs if group_of(r) in only]
     return runs
@@ -104,11 +124,14 @@ def _channel_and_still_runs():
         runs.append(Run(f"{case}_{DEFAULT_RESOLUTION}_converged", f"cases/{case}.yaml",
                         CONVERGED_PPE, note="PPE converged to rtol, no atol"))
     runs.append(Run("standing_wave", "cases/standing_wave.yaml", note="the case file as it is"))
+    # Ten periods of the standing wave (the ISPH-core issue's targets: kernel-sum drift over 10 s, period and decay
+    # over 10 periods of T = 1.148 s).
+    runs.append(Run("standing_wave_long", "cases/standing_wave.yaml", STANDING_LONG, note="ten periods"))
     runs.append(Run("hydrostatic", "cases/hydrostatic.yaml",
                     ["--set", "time.end=10", "--set", "time.output_interval=0.5"], note="run for 10 s"))
     # Longest first (measured wall times on one core, roughly): L/80 channels, standing wave, hydrostatic. The wave
     # cases come after these (all_runs), the longest (wavemaker, 150 s) first.
-    order = {"poiseuille_80": 0, "couette_80": 1, "standing_wave": 2, "hydrostatic": 3}
+    order = {"standing_wave_long": -1, "poiseuille_80": 0, "couette_80": 1, "standing_wave": 2, "hydrostatic": 3}
     runs.sort(key=lambda r: order.get(r.name, 10))
     return runs
 

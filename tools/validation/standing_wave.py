@@ -42,22 +42,27 @@ def _harmonic_fit(t, e, omega, gamma=0.0):
     return float(np.sum((basis @ coef - e) ** 2)), coef[0], coef[1], coef[2]
 
 
+def _refine(residual, grid, values):
+    """The minimum of residual(x) by golden-section search between the neighbours of the best point of a scan."""
+    k = int(np.argmin(values))
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
+    phi = (np.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(60):
+        a, b = hi - phi * (hi - lo), lo + phi * (hi - lo)
+        if residual(a) < residual(b):
+            hi = b
+        else:
+            lo = a
+    return 0.5 * (lo + hi)
+
+
 def fitted_period(t, e):
     """Period of the single harmonic (with a mean level) that fits the signal best in least squares: a scan of
     omega over +-20% of linear theory in steps of 1e-4, then a golden-section refinement."""
     omega0 = 2.0 * np.pi / linear_period()
     grid = omega0 * np.linspace(0.8, 1.2, 4001)
     res = [_harmonic_fit(t, e, w)[0] for w in grid]
-    k = int(np.argmin(res))
-    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
-    phi = (np.sqrt(5.0) - 1.0) / 2.0
-    for _ in range(60):
-        a, b = hi - phi * (hi - lo), lo + phi * (hi - lo)
-        if _harmonic_fit(t, e, a)[0] < _harmonic_fit(t, e, b)[0]:
-            hi = b
-        else:
-            lo = a
-    return 2.0 * np.pi / (0.5 * (lo + hi))
+    return 2.0 * np.pi / _refine(lambda w: _harmonic_fit(t, e, w)[0], grid, res)
 
 
 def crossing_period(t, e):
@@ -72,11 +77,12 @@ def crossing_period(t, e):
 
 
 def decay_rate(t, e, period):
-    """gamma of the best fit c0 + exp(-gamma t) (a cos + b sin)(2 pi t / period): scan of gamma in [-0.5, 0.5] 1/s."""
+    """gamma of the best fit c0 + exp(-gamma t) (a cos + b sin)(2 pi t / period): scan of gamma in [-0.5, 0.5] 1/s
+    in steps of 1e-4, then a golden-section refinement (the physical rate 2 nu k^2 = 2e-5 1/s is below the step)."""
     omega = 2.0 * np.pi / period
     gammas = np.linspace(-0.5, 0.5, 10001)
     res = [_harmonic_fit(t, e, omega, g)[0] for g in gammas]
-    return float(gammas[int(np.argmin(res))])
+    return float(_refine(lambda g: _harmonic_fit(t, e, omega, g)[0], gammas, res))
 
 
 def _per_period(t, e, period, n_periods=PERIODS):

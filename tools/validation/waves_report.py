@@ -330,12 +330,12 @@ def shifting_results(out):
     d = lambda name: os.path.join(out, name)  # noqa: E731
     r = {}
     for case in ("bore", "sloshing_violent"):
-        if shifting.enabled(d(case)):
-            raise RuntimeError(f"{out}/{case}: shifting is on in this run; the shifting study uses it as the run "
-                               "with shifting off (tools/validation/runs.py)")
+        if not shifting.enabled(d(case)):
+            raise RuntimeError(f"{out}/{case}: shifting is off in this run; the shifting study uses it as the run "
+                               "with shifting on (tools/validation/runs.py)")
     for state in ("off", "on"):
-        bore = d("bore") if state == "off" else d("shifting_bore_on")
-        violent = d("sloshing_violent") if state == "off" else d("shifting_violent_on")
+        bore = d("bore") if state == "on" else d("shifting_bore_off")
+        violent = d("sloshing_violent") if state == "on" else d("shifting_violent_off")
         r[state] = {"bore_area": shifting.occupied_area_growth(bore),
                     "violent_area": shifting.occupied_area_growth(violent),
                     "bore_order": shifting.order_measures(bore),
@@ -354,7 +354,7 @@ def _shifting_order(off, on):
     L = ["## Particle shifting: measured effect (`shifting.*`)", "",
          "Each flow is run twice, with shifting off and on (`shifting.enabled`; coefficient A = 2, cap 0.1 dx, "
          "tensile term R = 0.2, the defaults), everything else as in the case; for the bore and the violent "
-         "sloshing the run with shifting off is the case run above. Particle order is measured in the "
+         "sloshing the run with shifting on is the case run above (shifting is on by default). Particle order is measured in the "
          "interior (fluid particles with no free-surface particle in their support) of a frame: the kernel sum "
          "C_i = sum_j V_j W_ij (fluid and walls), which is 1 on a regular lattice, rises where particles cluster "
          "and falls where they leave voids; and the distance to the nearest neighbour, in dx "
@@ -401,33 +401,36 @@ def _shifting_effects(off, on):
 
 
 def _shifting_decision(off, on):
-    """Why shifting stays off by default, with the numbers that decide it."""
+    """Why shifting is on by default, with the numbers that decide it, and the area target of the ISPH-core issue."""
     so, sn = off["standing"], on["standing"]
     bo, bn = off["bore"], on["bore"]
     a, b = off["bore_order_early"], on["bore_order_early"]
-    growth_on = sn["odd_amplitudes"][-1] / sn["odd_amplitudes"][0] - 1
-    growth_off = so["odd_amplitudes"][-1] / so["odd_amplitudes"][0] - 1
     ratio = [on["violent"]["peaks"][n]["max"] / off["violent"]["peaks"][n]["max"] for n in off["violent"]["peaks"]]
-    return ["", "**Decision: shifting stays off by default.** What it is meant to do, it does: in the bore at "
-            f"t = {a['time']:.1f} s the closest pair moves from {a['nn_min']:.2f} dx to {b['nn_min']:.2f} dx apart and "
-            f"the 99th percentile of C falls from {a['C_p99']:.3f} to {b['C_p99']:.3f} (less clustering). But it does "
-            "something it should not: at the end of the bore and of the violent sloshing the mean C of the interior "
-            f"falls from {off['bore_order']['C_mean']:.3f} and {off['violent_order']['C_mean']:.3f} to "
-            f"{on['bore_order']['C_mean']:.3f} and {on['violent_order']['C_mean']:.3f}, and the area the fluid "
-            f"occupies grows by factors {on['bore_area']:.2f} and {on['violent_area']:.2f} (against "
-            f"{off['bore_area']:.2f} and {off['violent_area']:.2f} without shifting): the particles spread apart and "
-            "the fluid's volume grows (the projection keeps div u = 0 but does not restore a volume that "
-            "shifting has spread, and nothing in the present scheme does). It also changes the measured results: "
-            f"the bore front speed moves from {100 * bo['speed_error']:+.1f}% to {100 * bn['speed_error']:+.1f}% of "
-            "Stoker's, and the peak wall pressures of the violent sloshing change by factors of "
-            f"{min(ratio):.1f} to {max(ratio):.1f}. The still-water and standing-wave validations pass either way: "
-            "the hydrostatic tank is unaffected (shifting scales with |u|, of order 1e-6 m/s there), and the standing "
-            f"wave's period is {100 * so['error']:+.2f}% (off) and {100 * sn['error']:+.2f}% (on) of linear theory, "
-            f"its odd-mode amplitude changing by {100 * growth_off:+.1f}% and {100 * growth_on:+.1f}% over three "
-            "periods (without shifting the amplitude is not steady from period to period at this coarse spacing, "
-            "see the row above, so this does not decide the question). Since the volume growth is a defect and the "
-            "cases validated here do not need shifting to pass, the default is off; it remains available "
-            "(`--set shifting.enabled=true`) for runs where particle clustering is the larger problem.", ""]
+
+    def met(growth):
+        return "met" if abs(growth - 1.0) <= AREA_TARGET else "not met"
+    return ["", "**Decision: shifting is on by default** (since the density-invariance source of the PPE, "
+            "docs/theory.md). What it is meant to do, it does: in the bore at "
+            f"t = {a['time']:.1f} s the closest pair is {a['nn_min']:.2f} dx apart without shifting and "
+            f"{b['nn_min']:.2f} dx with it, the 99th percentile of C {a['C_p99']:.3f} and {b['C_p99']:.3f}. "
+            "Before the density-invariance source it also spread the fluid (the area it occupies grew by 8% in "
+            "the bore and 28% in the violent sloshing); now the interior mean C at the end of the bore and of the "
+            f"violent sloshing is {off['bore_order']['C_mean']:.3f} and {off['violent_order']['C_mean']:.3f} "
+            f"without shifting, {on['bore_order']['C_mean']:.3f} and {on['violent_order']['C_mean']:.3f} with it, "
+            f"and the occupied area changes by factors {off['bore_area']:.3f} and {off['violent_area']:.3f} "
+            f"without, {on['bore_area']:.3f} and {on['violent_area']:.3f} with shifting. The target of the "
+            f"ISPH-core issue, an area change within {100 * AREA_TARGET:.1f}% with shifting on, is "
+            f"{met(on['bore_area'])} for the bore and {met(on['violent_area'])} for the violent sloshing (the "
+            "measure counts 2 dx cells holding fluid, so splashes and a spreading bore front add cells without any "
+            "change of volume: it bounds the volume error from above). The bore front speed is "
+            f"{100 * bo['speed_error']:+.1f}% (off) and {100 * bn['speed_error']:+.1f}% (on) of Stoker's; the peak "
+            f"wall pressures of the violent sloshing change by factors of {min(ratio):.2f} to {max(ratio):.2f}; the "
+            f"standing wave's period is {100 * so['error']:+.2f}% (off) and {100 * sn['error']:+.2f}% (on) of "
+            "linear theory.", ""]
+
+
+# The ISPH-core issue's target for the fluid area with shifting on: within 0.5% over the run.
+AREA_TARGET = 0.005
 
 
 def shifting_section(s, runs, out):

@@ -1,0 +1,230 @@
+"""The targets of the ISPH-core issue (walls that push back, a PPE that keeps volume, smooth pressure), each measured
+on the validation runs (tools/validation/runs.py) and listed in one table of docs/validation.md, with the value the
+review measured before the change beside today's. Targets that need the three-scheme dam-break comparison are read
+from the `isph compare` output when one is given (docs/compare.md)."""
+import json
+import os
+import sys
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from . import isph_io, shifting, standing_wave
+
+G = 9.81
+
+# The frames' fluid particles deeper behind a wall face than this many dx count as through the wall (the target).
+PENETRATION_TARGET = 0.1
+KERNEL_SUM_TARGET = 0.005     # interior kernel-sum drift over the 10 s standing wave
+AREA_TARGET = 0.005           # fluid area change, bore and violent sloshing, shifting on
+COLLISION_TARGET = 1e-3       # collision pairs per fluid particle and step, dam break
+HYDROSTATIC_TARGET = 0.002    # L2 against rho g (eta - y), 2D
+CHANNEL_TARGET = 0.005        # channel flows with the default kernel (Wendland C2)
+PERIOD_TARGET = 0.005         # standing wave period against second-order theory, 10 periods
+DECAY_FACTOR = 2.0            # decay rate within this factor of 2 nu k^2
+WAVEMAKER_TARGET = 0.03       # wave height at 2, 3, 4 wavelengths against the Biesel target H
+NOISE_TARGET = 0.3            # ISPH / WCSPH temporal noise at every dam-break probe
+IMPACT_TARGET = 0.10          # first-impact peak at p1 between dx and dx/2, and between dt and dt/2
+FALL_TARGET = 0.01            # first column beside a wall falls at g within 1%
+SOLITARY_CREST_TARGET, SOLITARY_WIDTH_TARGET = 0.02, 0.05
+IMPACT_WINDOW = 0.02          # s, the wetting-impact window of isph compare (tools/compare.py IMPACT_DURATION)
+
+
+def _frames(directory, fields):
+    for path in isph_io.frame_files(directory):
+        yield isph_io.raw_frame(path, fields)[0]
+
+
+def wall_penetration(directory):
+    """The deepest any fluid centre gets behind a wall face over the run, in dx (negative: it stays in front).
+    The face of a wall particle w lies dx/2 along its outward normal n_w (the wall layers start dx/2 behind the
+    geometry's face): for each fluid particle, its nearest wall particle gives the signed distance
+    (x - x_w) . n_w - dx/2 to the face, the frame's own wall positions and normals (moving walls included)."""
+    dx = isph_io.config_number(directory, "particle_spacing")
+    worst = -np.inf
+    for f in _frames(directory, ["position", "kind", "wall_normal"]):
+        kind = np.asarray(f["kind"])
+        wall = np.flatnonzero((kind == 1) | (kind == 2))
+        fluid = kind == 0
+        if wall.size == 0 or not fluid.any():
+            continue
+        x = np.asarray(f["position"])
+        n = np.asarray(f["wall_normal"])[wall]
+        _, k = cKDTree(x[wall]).query(x[fluid])
+        d = np.einsum("ij,ij->i", x[fluid] - x[wall][k], n[k]) - 0.5 * dx
+        has_normal = np.linalg.norm(n[k], axis=1) > 0.5
+        if has_normal.any():
+            worst = max(worst, float(-d[has_normal].min() / dx))
+    return worst
+
+
+def collision_rate(directory):
+    """Collision pairs (log.csv n_collisions) per fluid particle and step, over the run."""
+    log = isph_io.log(directory)
+    return float(np.sum(log["n_collisions"]) / np.sum(log["n_fluid"]))
+
+
+def kernel_sum_drift(directory):
+    """Relative change of the interior mean kernel sum from the first frame to the last (tools/validation/shifting.py
+    concentration: fluid particles with no free-surface particle in their support)."""
+    first, last = shifting.order_measures(directory, 0), shifting.order_measures(directory, -1)
+    return {"first": first["C_mean"], "last": last["C_mean"], "drift": last["C_mean"] / first["C_mean"] - 1.0,
+            "time": last["time"]}
+
+
+def standing_wave_long(directory, periods=10):
+    """Period (at the wall gauge and of the odd mode) and the odd mode's decay rate over `periods` periods."""
+    t, e = standing_wave.gauge_signal(directory)
+    g = isph_io.gauges(directory)
+    odd = 0.5 * (g["x0"] - g["x1"])
+    T2 = standing_wave.second_order_period()
+    span = t <= periods * T2 + 1e-12
+    T_wall = standing_wave.fitted_period(t[span], e[span])
+    T_odd = standing_wave.fitted_period(t[span], odd[span])
+    gamma = standing_wave.decay_rate(t[span], odd[span], T_odd)
+    return {"T2": T2, "T_wall": T_wall, "T_odd": T_odd, "wall_error": T_wall / T2 - 1.0, "odd_error": T_odd / T2 - 1.0,
+            "gamma": gamma, "gamma_viscous": 2.0 * standing_wave.NU * standing_wave.K ** 2, "end": float(t[-1])}
+
+
+def first_impact(directory, probe="p1"):
+    """Peak, its time and the impulse of the wetting impact at `probe` (tools/compare_metrics.py: the window of
+    IMPACT_WINDOW seconds from the probe's wetting), and the run's mean dt."""
+    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    import compare_metrics
+    pr = isph_io.probes(directory)
+    t, p = np.asarray(pr["time"]), np.asarray(pr[probe])
+    rho = isph_io.config_number(directory, "fluid.density", 1000.0)
+    height = 0.3   # the dam-break column of cases/dam_break.yaml (m)
+    wet = compare_metrics.wetting_time(t, p, rho * G * height)
+    scores = compare_metrics.impact_scores(t, p, (wet, wet + IMPACT_WINDOW))
+    log = isph_io.log(directory)
+    return {"peak": scores["peak_pa"], "peak_time": scores["peak_time_s"], "impulse": scores["impulse_pa_s"],
+            "wet": wet, "mean_dt": float(np.mean(log["dt"])),
+            "dx": isph_io.config_number(directory, "particle_spacing")}
+
+
+def fall_beside_wall(directory, face=0.0):
+    """Mean vertical velocity of the column next to the wall (centres within dx of the face) over -g t, last frame."""
+    dx = isph_io.config_number(directory, "particle_spacing")
+    f = isph_io.load_frame(isph_io.frame_files(directory)[-1], ("position", "velocity", "kind"))
+    fluid = f["kind"] == 0
+    x, v = f["position"][fluid], f["velocity"][fluid]
+    first = x[:, 0] < face + dx
+    t = f["time"]
+    return {"first": float(np.mean(v[first, 1]) / (-G * t)), "others": float(np.mean(v[~first, 1]) / (-G * t)),
+            "time": t}
+
+
+def compare_noise(compare_dir):
+    """ISPH / WCSPH temporal noise per probe from an `isph compare` metrics.json, or None."""
+    path = os.path.join(compare_dir, "metrics.json") if compare_dir else ""
+    if not path or not os.path.exists(path):
+        return None
+    with open(path) as f:
+        m = json.load(f)
+    runs = m.get("runs", m)
+    isph, wcsph = runs["isph"]["temporal_noise"], runs["wcsph"]["temporal_noise"]
+    return {k: isph[k] / wcsph[k] for k in isph}
+
+
+def analyse(out, results, wave_results, compare_dir=None):
+    d = lambda name: os.path.join(out, name)  # noqa: E731
+    r = {"fall": fall_beside_wall(d("fall_beside_wall")),
+         "penetration": {name: wall_penetration(d(name))
+                         for name in ("solitary_slope", "wavemaker", "sloshing", "sloshing_violent", "bore",
+                                      "dam_break_impact", "dam_break_impact_fine")},
+         "kernel_sum": kernel_sum_drift(d("standing_wave_long")),
+         "area": {"bore": shifting.occupied_area_growth(d("bore")),
+                  "sloshing_violent": shifting.occupied_area_growth(d("sloshing_violent"))},
+         "collisions": {name: collision_rate(d(name)) for name in ("dam_break_impact", "dam_break_impact_fine")},
+         "hydrostatic": results["hydrostatic"]["final"]["l2"],
+         "channel": {case: max(e["l2"] for e in results[case]["wendland"]) for case in ("poiseuille", "couette")},
+         "standing": standing_wave_long(d("standing_wave_long")),
+         "wavemaker": {name: g["H_error"] for name, g in wave_results["wavemaker"]["gauges"].items()},
+         "solitary": wave_results["solitary_slope"],
+         "impact": {name: first_impact(d(name))
+                    for name in ("dam_break_impact", "dam_break_impact_fine", "dam_break_impact_dt_half")},
+         "noise": compare_noise(compare_dir)}
+    return r
+
+
+def _met(ok):
+    return "**met**" if ok else "not met"
+
+
+def section(r):
+    """The table of the ISPH-core targets: today's value, the value the review measured before, met or not."""
+    pen = r["penetration"]
+    worst_pen = max(pen.values())
+    ks = r["kernel_sum"]
+    st = r["standing"]
+    im = r["impact"]
+    base, fine, half = im["dam_break_impact"], im["dam_break_impact_fine"], im["dam_break_impact_dt_half"]
+    dx_change = fine["peak"] / base["peak"] - 1.0
+    dt_change = half["peak"] / base["peak"] - 1.0
+    so = r["solitary"]
+    crest_error = so["crest_height"] / so["H"] - 1.0
+    width_error = so["width"] / so["width_theory"] - 1.0
+    wm = r["wavemaker"]
+    col = r["collisions"]
+    L = ["## Targets of the ISPH-core issue", "",
+         "Each target of the issue, measured on the runs of this page (the runs `fall_beside_wall`, "
+         "`standing_wave_long` and `dam_break_impact*` are listed in [Run times](#run-times)), with the value the "
+         "review measured before the change. \"Met\" is decided by the number in this row alone.", "",
+         "| quantity | before | now | target | |", "|---|---|---|---|---|",
+         f"| inviscid fall beside a vertical wall, first column (t = {r['fall']['time']:.2f} s) | 0.76 g | "
+         f"{r['fall']['first']:.4f} g (other columns {r['fall']['others']:.4f} g) | g within 1% | "
+         f"{_met(abs(r['fall']['first'] - 1) < FALL_TARGET)} |",
+         "| deepest fluid centre behind a wall face (beach, wavemaker, sloshing, violent sloshing, bore, dam break "
+         "at 5 and 2.5 mm), dx | up to 0.97 | " + ", ".join(f"{v:+.3f}" for v in pen.values())
+         + f" | none deeper than {PENETRATION_TARGET} | {_met(worst_pen <= PENETRATION_TARGET)} |",
+         f"| interior kernel sum, standing wave, 0 to {ks['time']:.1f} s | +1.9% drift | {ks['first']:.4f} -> "
+         f"{ks['last']:.4f} ({100 * ks['drift']:+.2f}%) | within +-0.5% | "
+         f"{_met(abs(ks['drift']) <= KERNEL_SUM_TARGET)} |",
+         f"| fluid area change (2 dx cells holding fluid), bore and violent sloshing, shifting on | +8%, +28% | "
+         f"{100 * (r['area']['bore'] - 1):+.1f}%, {100 * (r['area']['sloshing_violent'] - 1):+.1f}% | within 0.5% | "
+         f"{_met(max(abs(v - 1) for v in r['area'].values()) <= AREA_TARGET)} |",
+         f"| collisions per fluid particle and step, dam break to 0.6 s (dx = 5, 2.5 mm) | 10-15% of particles | "
+         f"{100 * col['dam_break_impact']:.3f}%, {100 * col['dam_break_impact_fine']:.3f}% | below 0.1% | "
+         f"{_met(max(col.values()) < COLLISION_TARGET)} |",
+         f"| hydrostatic L2 vs rho g (eta - y), dx = 5 mm, 2D, 10 s | 0.87% | {100 * r['hydrostatic']:.4f}% | "
+         f"below 0.2% | {_met(r['hydrostatic'] < HYDROSTATIC_TARGET)} |",
+         "| hydrostatic, 3D | 4.3% | the ctest `hydrostatic_3d_isph` (dx = 0.05 m) asserts below 0.2% | below 0.2% "
+         "| see the ctest |",
+         f"| channel flows with the default kernel (Wendland C2), largest L2 at L/40: Poiseuille, Couette | 4.05% | "
+         f"{100 * r['channel']['poiseuille']:.2f}%, {100 * r['channel']['couette']:.2f}% | below 0.5% | "
+         f"{_met(max(r['channel'].values()) < CHANNEL_TARGET)} |",
+         f"| standing wave, period over 10 periods vs second order ({st['T2']:.4f} s): wall gauge, odd mode | "
+         f"+1.07% (vs linear) | {100 * st['wall_error']:+.2f}%, {100 * st['odd_error']:+.2f}% | within 0.5% | "
+         f"{_met(max(abs(st['wall_error']), abs(st['odd_error'])) <= PERIOD_TARGET)} |",
+         f"| standing wave, odd-mode decay rate over 10 periods (1/s; < 0 is growth) | 8.8e-4 | {st['gamma']:+.2e} "
+         f"| within 2x of 2 nu k^2 = {st['gamma_viscous']:.1e} | "
+         f"{_met(st['gamma_viscous'] / DECAY_FACTOR <= st['gamma'] <= DECAY_FACTOR * st['gamma_viscous'])} |",
+         "| wavemaker H at 2, 3, 4 wavelengths vs the Biesel target | -16, -22, -28% | "
+         + ", ".join(f"{100 * v:+.1f}%" for v in wm.values())
+         + f" | within 3% at all three | {_met(max(abs(v) for v in wm.values()) <= WAVEMAKER_TARGET)} |",
+         f"| solitary wave on 1:19.85, H/d = 0.1: crest at the shape gauge, width at half height | -2.4%, -14% | "
+         f"{100 * crest_error:+.1f}%, {100 * width_error:+.1f}% | within 2% and 5% | "
+         f"{_met(abs(crest_error) <= SOLITARY_CREST_TARGET and abs(width_error) <= SOLITARY_WIDTH_TARGET)} |",
+         "| solitary wave runup converged between two resolutions, interpolated wet line | not measured | "
+         "not measured (one resolution in this page) | within 5% | not met |"]
+    if r["noise"] is not None:
+        ratios = r["noise"]
+        L.append("| dam-break wall probes, temporal pressure noise ISPH / WCSPH (docs/compare.md) | 0.5-2.7x | "
+                 + ", ".join(f"{k} {v:.2f}" for k, v in ratios.items())
+                 + f" | at most {NOISE_TARGET} at every probe | {_met(max(ratios.values()) <= NOISE_TARGET)} |")
+    else:
+        L.append("| dam-break wall probes, temporal pressure noise ISPH / WCSPH | 0.5-2.7x | see docs/compare.md | "
+                 "at most 0.3 at every probe | see docs/compare.md |")
+    L += [f"| dam-break first-impact peak at p1: dx = 5 -> 2.5 mm, dt -> dt/2 | single-step peak | "
+          f"{base['peak'] / 1e3:.1f} -> {fine['peak'] / 1e3:.1f} kPa ({100 * dx_change:+.0f}%); "
+          f"{base['peak'] / 1e3:.1f} -> {half['peak'] / 1e3:.1f} kPa ({100 * dt_change:+.0f}%) | within 10% both | "
+          f"{_met(abs(dx_change) <= IMPACT_TARGET and abs(dt_change) <= IMPACT_TARGET)} |", ""]
+    L += ["Dam-break first impact at p1 (the wetting window of 20 ms, `tools/compare_metrics.py`):", "",
+          "| run | dx (mm) | mean dt (s) | wetted at (s) | peak (kPa) | peak at (s) | impulse (Pa s) |",
+          "|---|---|---|---|---|---|---|"]
+    for name, v in im.items():
+        L.append(f"| {name} | {1e3 * v['dx']:.1f} | {v['mean_dt']:.2e} | {v['wet']:.4f} | {v['peak'] / 1e3:.2f} | "
+                 f"{v['peak_time']:.4f} | {v['impulse']:.1f} |")
+    L.append("")
+    return L
