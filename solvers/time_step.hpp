@@ -44,14 +44,19 @@ double incompressible_time_step(const ParticleSystem<Dim>& s, const Case::Time& 
 }
 
 /// The step actually taken from t: the scheme's `dt`, shortened to land exactly on `next_stop` (the next output or
-/// the end time) without a sliver of a step: a remainder under two steps is split in two. Throws RunError when
-/// the result falls below time.dt_min (the flow is blowing up).
+/// the end time). Within `stop_lookahead` steps of the stop the remainder is split into equal steps, so that no
+/// step is shorter than 90% of dt: the ISPH pressure carries the part of the PPE source that removes the
+/// divergence and density errors left by the previous step, which scales as 1/dt and 1/dt^2, so a step cut to half
+/// (the earlier rule, a remainder under two steps split in two) put a spike of several kPa into the probes at
+/// every frame of the dam break (docs/theory.md). Throws RunError when the result falls below time.dt_min (the
+/// flow is blowing up).
 inline double step_towards(double dt, double t, double next_stop, const Case::Time& limits, std::int64_t step) {
+  constexpr double stop_lookahead = 10.0;
   const double to_stop = next_stop - t;
   if (to_stop <= dt) {
     dt = to_stop;
-  } else if (to_stop < 2.0 * dt) {
-    dt = 0.5 * to_stop;
+  } else if (to_stop <= stop_lookahead * dt) {
+    dt = to_stop / std::ceil(to_stop / dt);
   }
   if (!(dt >= limits.dt_min)) {
     std::ostringstream msg;

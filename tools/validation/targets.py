@@ -27,7 +27,8 @@ NOISE_TARGET = 0.3            # ISPH / WCSPH temporal noise at every dam-break p
 IMPACT_TARGET = 0.10          # first-impact peak at p1 between dx and dx/2, and between dt and dt/2
 FALL_TARGET = 0.01            # first column beside a wall falls at g within 1%
 SOLITARY_CREST_TARGET, SOLITARY_WIDTH_TARGET = 0.02, 0.05
-IMPACT_WINDOW = 0.02          # s, the wetting-impact window of isph compare (tools/compare.py IMPACT_DURATION)
+IMPACT_WINDOW = 0.05          # s after the wetting of p1: the surge tongue wets the probe before the flow turns
+                              # up the wall (a window of 20 ms, isph compare's, can end before the rise)
 
 
 def _frames(directory, fields):
@@ -220,7 +221,7 @@ def section(r):
           f"{base['peak'] / 1e3:.1f} -> {fine['peak'] / 1e3:.1f} kPa ({100 * dx_change:+.0f}%); "
           f"{base['peak'] / 1e3:.1f} -> {half['peak'] / 1e3:.1f} kPa ({100 * dt_change:+.0f}%) | within 10% both | "
           f"{_met(abs(dx_change) <= IMPACT_TARGET and abs(dt_change) <= IMPACT_TARGET)} |", ""]
-    L += ["Dam-break first impact at p1 (the wetting window of 20 ms, `tools/compare_metrics.py`):", "",
+    L += ["Dam-break first impact at p1 (the 50 ms after the probe is wetted, scored by `tools/compare_metrics.py`):", "",
           "| run | dx (mm) | mean dt (s) | wetted at (s) | peak (kPa) | peak at (s) | impulse (Pa s) |",
           "|---|---|---|---|---|---|---|"]
     for name, v in im.items():
