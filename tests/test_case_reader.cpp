@@ -3,6 +3,7 @@
 // the geometry checks of build_scene (src/geometry/scene.hpp).
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -423,4 +424,47 @@ TEST_CASE("hostile input: the memory of the cells is estimated before they are a
   // A wall_box that holds no particle would not be a wall.
   CHECK_THAT(scene_error<2>(base_text + "  - {type: wall_box, min: [1, 0], max: [1.001, 0.1]}\n"),
              Contains("wall_box is thinner than one particle spacing"));
+}
+
+TEST_CASE("wall_box normals: a face buried in another wall block is left out", "[case][scene]") {
+  // The obstacle of cases/dam_break_3d.yaml at dx = 0.04: a box 0.161 m long and high (4 particles and 1 mm to
+  // spare) standing on a tank's floor, so that its bottom row is 0.02 m from the floor and 0.021 m from the front.
+  const std::string text =
+      "name: t\ndimension: 3\nparticle_spacing: 0.04\ngravity: [0, 0, -9.81]\ntime: {end: 1.0}\ngeometry:\n"
+      "  - {type: tank, min: [0, 0, 0], max: [1.2, 0.8, 0.6]}\n"
+      "  - {type: wall_box, group: obstacle, min: [0.6635, 0.2985, 0.0], max: [0.8245, 0.7015, 0.161]}\n"
+      "  - {type: fluid_box, min: [0.88, 0, 0], max: [1.2, 0.8, 0.4]}\n";
+  const isph::Case c = isph::read_case_text(text, "test.yaml");
+  const auto scene = isph::build_scene<3>(c);
+  const auto& p = scene.particles;
+  const int obstacle = 1;  // the groups follow the wall blocks' order
+  REQUIRE(scene.groups.at(obstacle).name == "obstacle");
+  int n_front = 0, n_front_floor = 0, n_top_edge = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.group[i] != obstacle) continue;
+    const auto& x = p.position[i];
+    const auto& n = p.wall_normal[i];
+    const bool front = std::abs(x[0] - (0.6635 + 3.5 * 0.04)) < 1e-9;
+    const bool mid_y = x[1] > 0.2985 + 0.04 && x[1] < 0.7015 - 0.04;
+    if (!front || !mid_y) continue;
+    ++n_front;
+    if (std::abs(x[2] - 0.02) < 1e-9) {
+      // The bottom row of the front face: the box's bottom face beneath it, 0.02 m away, is buried in the tank's
+      // floor, and the front face is less than dx/2 farther (0.021 m), so the normal is the front face's (it was
+      // (0, 0, -1), into the floor, and the wall contact let fluid into the box's front face at the floor).
+      ++n_front_floor;
+      CHECK(n[0] == Approx(1.0));
+      CHECK(n[2] == Approx(0.0).margin(1e-12));
+    } else if (std::abs(x[2] - 0.14) < 1e-9) {
+      // The top edge: front and top faces equally near (0.021 m), neither buried.
+      ++n_top_edge;
+      CHECK(n[0] == Approx(std::sqrt(0.5)));
+      CHECK(n[2] == Approx(std::sqrt(0.5)));
+    } else {
+      CHECK(n[0] == Approx(1.0));
+    }
+  }
+  CHECK(n_front == 8 * 4);  // y rows 1..8 of 10, z rows 0..3
+  CHECK(n_front_floor == 8);
+  CHECK(n_top_edge == 8);
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 
+#include "boundary/wall_contact.hpp"
 #include "case/case.hpp"
 #include "core/stage_log.hpp"
 #include "geometry/scene.hpp"
@@ -83,4 +84,46 @@ TEST_CASE("ISPH stages on still water: u* = dt g, the projection restores rest, 
     INFO("row " << k << " below the surface");
     CHECK(std::abs(row.first / row.second - rho0 * g * dx * (k + 0.5)) < 5e-3 * rho0 * g * dx);
   }
+}
+
+TEST_CASE("wall contact: a wall thinner than a support pushes fluid back through the near face only",
+          "[isph][wall_contact]") {
+  // A wall_box two particles thick (faces x = 0 and x = 0.02): its back column (x = 0.005) has normals -x, and a
+  // fluid particle just in front of the front face is within a support (2.6 dx) of it. Before the depth limit of
+  // boundary/wall_contact.hpp the back column's "depth" (0.0205 m for particle a) was the largest, and the contact
+  // moved the particle onto the back face, through the wall: the obstacle of cases/dam_break_3d.yaml at dx = 0.04.
+  const char* const thin_wall = R"(
+name: thin_wall
+dimension: 2
+particle_spacing: 0.01
+time: {end: 1.0}
+domain: {min: [-0.1, -0.1], max: [0.3, 0.3]}
+neighbours: {reorder_interval: 0}  # keep the indices a and b below
+geometry:
+  - {type: wall_box, min: [0, 0], max: [0.02, 0.2]}
+  - {type: fluid_box, min: [0.1, 0.0], max: [0.12, 0.02]}
+)";
+  const isph::Case c = isph::read_case_text(thin_wall, "thin_wall.yaml");
+  isph::ParticleSystem<2> s(c, isph::build_scene<2>(c));
+  auto& p = s.particles;
+  std::vector<std::size_t> fluid;
+  for (std::size_t i = 0; i < s.n_owned(); ++i)
+    if (isph::is_fluid(p.kind[i])) fluid.push_back(i);
+  REQUIRE(fluid.size() == 4);
+  // a: 0.05 dx in front of the front face (no contact); b: 0.1 dx behind it (pushed back onto it). The other two
+  // stay far away.
+  const std::size_t a = fluid[0], b = fluid[1];
+  p.position[a] = isph::Vec<2>(0.0205, 0.1);
+  p.position[b] = isph::Vec<2>(0.019, 0.15);
+  p.velocity[a] = p.velocity[b] = isph::Vec<2>(-1.0, 0.0);
+  s.update_neighbours(0);
+  isph::WallMotion<2> motion;
+  isph::wall_motion(s, 0.0, motion);
+  CHECK(isph::enforce_wall_contact(s, motion) == 1);
+  CHECK(p.position[a][0] == Approx(0.0205));
+  CHECK(p.velocity[a][0] == Approx(-1.0));
+  // b goes back onto the front face x = 0.02 (dx/2 in front of the front column), its velocity into the wall removed.
+  CHECK(p.position[b][0] == Approx(0.02));
+  CHECK(p.position[b][1] == Approx(0.15));
+  CHECK(p.velocity[b][0] == Approx(0.0).margin(1e-15));
 }

@@ -24,6 +24,11 @@ std::int64_t enforce_wall_contact(ParticleSystem<Dim>& s, const WallMotion<Dim>&
       const double along = r_iw.dot(normal);
       if ((r_iw - along * normal).squaredNorm() > reach2) continue;
       const double depth = half - along;
+      // A particle crosses a face by at most one step's displacement, which the advection limit keeps below
+      // C_u h (0.33 dx at the defaults). A depth of a spacing or more is a wall particle of a face on the other
+      // side of a thin wall (a wall_box less than a support thick, whose far side's normals point away): moving
+      // the particle onto that face would carry it through the wall.
+      if (depth >= s.dx) continue;
       if (depth > deepest) {
         deepest = depth;
         wall = w;

@@ -9,7 +9,10 @@
 // the faces of other sides of a corner are not mistaken for this one), the depth behind w's face is
 //     d_iw = (r_w + (dx/2) n_w - r_i) . n_w.
 // If the largest d_iw is positive the particle is moved back onto the face along that n_w, and the part of its
-// velocity relative to the wall that points into the wall is removed (a perfectly inelastic contact).
+// velocity relative to the wall that points into the wall is removed (a perfectly inelastic contact). A depth of dx
+// or more is not a contact: one step never carries a particle that far behind a face, and such a w belongs to the
+// far face of a wall thinner than a kernel support (e.g. the obstacle of cases/dam_break_3d.yaml at dx = 0.04),
+// whose normal points away from the particle.
 #include <cstdint>
 
 #include "boundary/wall_boundary.hpp"

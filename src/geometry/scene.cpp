@@ -90,21 +90,66 @@ double signed_distance(const std::vector<Segment>& segments, const Vec<2>& x) {
   return sign * best;
 }
 
+/// Whether the point x lies in the solid of a wall block other than `self`: in a wall_box, or in a tank's walls
+/// (outside its interior, within its layers; not above an open top). Polylines are not considered.
+template <int Dim>
+bool in_other_solid(const Case& c, const GeometryBlock& self, const Vec<Dim>& x) {
+  for (const auto& g : c.geometry) {
+    if (&g == &self) continue;
+    if (g.type == GeometryBlock::Type::wall_box) {
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) inside = inside && x[d] > g.min[d] && x[d] < g.max[d];
+      if (inside) return true;
+    } else if (g.type == GeometryBlock::Type::tank) {
+      const double t = tank_layers(c, g) * c.particle_spacing;
+      bool in_outer = true, in_interior = true;
+      for (int d = 0; d < Dim; ++d) {
+        const double top = (g.open_top && d == Dim - 1) ? std::numeric_limits<double>::infinity() : g.max[d] + t;
+        in_outer = in_outer && x[d] > g.min[d] - t && x[d] < top;
+        in_interior = in_interior && x[d] > g.min[d] && x[d] < g.max[d];
+      }
+      if (in_outer && !in_interior) return true;
+    }
+  }
+  return false;
+}
+
 /// The wall normal (out of the solid, towards the fluid) at a wall point of a box-shaped block: for a tank, the
 /// direction from the point to the nearest point of the empty interior; for a wall_box, the outward normal of the
 /// nearest face, averaged over equally near faces (an edge or a corner).
+///
+/// A wall_box face buried in another wall block (the point dx/2 beyond it lies in that block's solid, e.g. the
+/// bottom of a box standing on a tank's floor) faces no fluid. Where an open face is less than dx/2 farther than
+/// the nearest face, the nearest open face is taken instead: the particle lies in that face's outer layer as much
+/// as in the buried face's. Without this the bottom row of a box on the floor whose height is not a multiple of dx
+/// (the obstacle of cases/dam_break_3d.yaml: 0.02 m from the floor, 0.021 m from its front face at dx = 0.04)
+/// has normals into the floor, and the wall contact (boundary/wall_contact.hpp) lets fluid into the box's front
+/// face there. Deeper in, the nearest face is kept even if buried (where two wall_boxes meet in an L, the particles
+/// inside the join keep the normal of the face towards the fluid corner, not of the far outer faces).
 template <int Dim>
-Vec<Dim> box_wall_normal(const GeometryBlock& g, const Vec<Dim>& x) {
+Vec<Dim> box_wall_normal(const Case& c, const GeometryBlock& g, const Vec<Dim>& x) {
   Vec<Dim> n = Vec<Dim>::Zero();
   if (g.type == GeometryBlock::Type::tank) {
     for (int d = 0; d < Dim; ++d) n[d] = std::clamp(x[d], g.min[d], g.max[d]) - x[d];
   } else {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (int d = 0; d < Dim; ++d) nearest = std::min({nearest, x[d] - g.min[d], g.max[d] - x[d]});
-    for (int d = 0; d < Dim; ++d) {
-      if (x[d] - g.min[d] <= nearest * (1 + 1e-9)) n[d] -= 1.0;
-      if (g.max[d] - x[d] <= nearest * (1 + 1e-9)) n[d] += 1.0;
-    }
+    const double inf = std::numeric_limits<double>::infinity();
+    double distance[Dim][2];
+    bool open[Dim][2];
+    double nearest = inf, nearest_open = inf;
+    for (int d = 0; d < Dim; ++d)
+      for (int s = 0; s < 2; ++s) {
+        distance[d][s] = s == 0 ? x[d] - g.min[d] : g.max[d] - x[d];
+        Vec<Dim> beyond = x;
+        beyond[d] += (s == 0 ? -1.0 : 1.0) * (distance[d][s] + 0.5 * c.particle_spacing);
+        open[d][s] = !in_other_solid<Dim>(c, g, beyond);
+        nearest = std::min(nearest, distance[d][s]);
+        if (open[d][s]) nearest_open = std::min(nearest_open, distance[d][s]);
+      }
+    const bool use_open = nearest_open < nearest + 0.5 * c.particle_spacing;
+    const double chosen = use_open ? nearest_open : nearest;
+    for (int d = 0; d < Dim; ++d)
+      for (int s = 0; s < 2; ++s)
+        if ((open[d][s] || !use_open) && distance[d][s] <= chosen * (1 + 1e-9)) n[d] += s == 0 ? -1.0 : 1.0;
   }
   const double norm = n.norm();
   return norm > 0.0 ? Vec<Dim>(n / norm) : n;
@@ -180,7 +225,7 @@ void for_each_block_point(const Case& c, const GeometryBlock& g, F&& f) {
       x[d] = axes[d][k[d]].x;
       wall |= axes[d][k[d]].wall;
     }
-    f(x, wall, wall || g.type == GeometryBlock::Type::wall_box ? box_wall_normal<Dim>(g, x) : Vec<Dim>::Zero());
+    f(x, wall, wall || g.type == GeometryBlock::Type::wall_box ? box_wall_normal<Dim>(c, g, x) : Vec<Dim>::Zero());
     int d = 0;
     while (d < Dim && ++k[d] == axes[d].size()) {
       k[d] = 0;
