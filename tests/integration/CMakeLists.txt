@@ -41,6 +41,19 @@ isph_run_test(dam_break_isph_short dam_break cases/dam_break.yaml
 # no particle goes behind the wall face (walls add no tangential force and push back).
 isph_run_test(fall_beside_wall fall tests/integration/fall_beside_wall.yaml CHECK_ARGS "0.0" LABELS validation)
 
+# The same in 3D (tests/integration/fall_beside_wall_3d.yaml, 384 particles): every column falls at g within 1%, none
+# behind the wall face.
+isph_run_test(fall_beside_wall_3d fall tests/integration/fall_beside_wall_3d.yaml CHECK_ARGS "0.0" LABELS validation)
+
+# The 3D dam break with an obstacle (cases/dam_break_3d.yaml, SPHERIC Test 2) at dx = 0.04 m (9750 fluid particles) to
+# t = 0.55 s, past the surge's impact on the obstacle (p1 wet from 0.46 s, its peak at 0.475 s measured): the
+# mechanics, not the benchmark's signals.
+# Particle count and ids conserved, no fluid centre more than 0.1 dx through a tank or obstacle face, the water at
+# the obstacle (x < 0.9 m), p1 dry before 0.2 s and then above 0.5 rho g H (check_run.py dam_break_3d says why).
+isph_run_test(dam_break_3d_coarse dam_break_3d cases/dam_break_3d.yaml
+              ARGS --set particle_spacing=0.04 --set time.end=0.55
+              CHECK_ARGS "0.5" LABELS validation)
+
 # Particles that leave the domain with domain.outside: delete (tests/integration/jet_delete.yaml): counted, never
 # renumbered, walls untouched, and the PPE solver's options kept when its number of unknowns changes.
 isph_run_test(deletion deletion tests/integration/jet_delete.yaml ARGS -ppe_ksp_view LABELS robustness)
@@ -138,6 +151,12 @@ isph_validation_test(hydrostatic_10s_narrow hydrostatic cases/hydrostatic.yaml
                           "--set" "geometry.0.max=[0.2, 0.7]" "--set" "geometry.1.max=[0.2, 0.5]"
                           "--set" "probes=[{name: bottom, position: [0.1, 0.0]}]"
                      CHECK_ARGS "0.5")
+
+# The standing wave in 3D (tests/integration/standing_wave_3d.yaml: the same tank, depth and initial surface,
+# uniform across a slice 6 dx wide between side walls) at dx = 0.04 m (25 particles per depth) for three linear
+# periods: the same check and 2% tolerance as standing_wave_coarse (the period at the wall gauge against
+# second-order theory).
+isph_validation_test(standing_wave_3d_coarse standing_wave tests/integration/standing_wave_3d.yaml)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/waves.cmake)
 

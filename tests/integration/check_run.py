@@ -6,6 +6,9 @@
                                         max speed below U sqrt(g H) (last frame)
   check_run.py dam_break DIR X_WALL     particle count conserved, nothing leaves the tank, the front advances
   check_run.py fall DIR X_FACE          a block beside a wall falls at g in every column, none behind the face
+  check_run.py dam_break_3d DIR F       the 3D dam break with an obstacle (cases/dam_break_3d.yaml): ids conserved,
+                                        no fluid through the tank's or the obstacle's faces, the water reaches the
+                                        obstacle and its probe p1 rises above F rho g H
   check_run.py schema DIR               every output file exists and frames have the documented datasets
   check_run.py deletion DIR             particles leaving the domain are deleted and counted, nothing else is lost
 
@@ -186,6 +189,79 @@ def check_dam_break(directory, x_wall):
           f"{len(log['step'])} steps, max KSP iterations {int(log['ksp_iterations'].max())}")
 
 
+def lattice_box(block, dx):
+    """The box a wall_box's particles fill: its min corner and min + n dx with n = floor(extent / dx), the same
+    rounding as the generator (docs/case-files.md, "How particles are placed"), so that a box whose extent is not a
+    multiple of dx has its faces where its particles end."""
+    lo = np.array(block["min"], dtype=float)
+    extent = np.array(block["max"], dtype=float) - lo
+    return lo, lo + np.floor(extent / dx + 1e-6) * dx
+
+
+def check_dam_break_3d(directory, fraction):
+    """cases/dam_break_3d.yaml (SPHERIC Test 2), coarse and short: the mechanics, not the benchmark's signals."""
+    files = frames(directory)
+    dx = isph_io.config_number(directory, "particle_spacing")
+    blocks = isph_io.config_value(directory, "geometry")
+    tank = next(b for b in blocks if b["type"] == "tank")
+    obstacle = next(b for b in blocks if b["type"] == "wall_box" and b.get("group") == "obstacle")
+    tank_lo, tank_hi = np.array(tank["min"], dtype=float), np.array(tank["max"], dtype=float)
+    box_lo, box_hi = lattice_box(obstacle, dx)
+    first = isph_io.load_frame(files[0])
+    n_fluid = int(np.sum(first["kind"] == 0))
+    # 0.1 dx: the ISPH-core issue's wall-penetration target, as in the 2D dam break (check_dam_break): the wall
+    # contact constraint (src/boundary/wall_contact.cpp) keeps fluid centres on the fluid side of every face.
+    tol = 0.1 * dx
+    worst_tank = worst_box = -np.inf
+    x_min = np.inf
+    for path in files:
+        d = isph_io.load_frame(path)
+        fluid = d["kind"] == 0
+        if int(fluid.sum()) != n_fluid or not np.array_equal(d["id"], first["id"]):
+            fail(f"{path}: particle count or ids changed ({int(fluid.sum())} fluid, expected {n_fluid})")
+        x = d["position"][fluid]
+        # Depth behind the tank's six faces (positive: behind the face).
+        behind_tank = np.maximum(tank_lo - x, x - tank_hi).max()
+        # Depth inside the obstacle: the distance to its nearest face (front, back, sides, top; the bottom stands
+        # on the floor), positive for a centre inside the box.
+        inside = np.minimum(np.minimum(x - box_lo, box_hi - x)[:, :2].min(axis=1), box_hi[2] - x[:, 2])
+        worst_tank, worst_box = max(worst_tank, behind_tank), max(worst_box, inside.max())
+        if behind_tank > tol:
+            fail(f"{path}: a fluid particle is {behind_tank / dx:.3f} dx behind a tank face (> 0.1 dx)")
+        if inside.max() > tol:
+            k = int(np.argmax(inside))
+            fail(f"{path}: a fluid particle at {x[k]} is {inside[k] / dx:.3f} dx inside the obstacle "
+                 f"[{box_lo}, {box_hi}] (> 0.1 dx)")
+        x_min = min(x_min, x[:, 0].min())
+    t_end = isph_io.load_frame(files[-1])["time"]
+    print(f"{len(files)} frames to t = {t_end:g} s, {n_fluid} fluid particles and their ids conserved; deepest "
+          f"fluid centre behind a tank face {worst_tank / dx:+.3f} dx, inside the obstacle {worst_box / dx:+.3f} dx "
+          f"(negative: none crossed); foremost fluid x = {x_min:.3f} m (obstacle front face x = {box_hi[0]:.4f} m)")
+    # The water reaches the obstacle: fluid at x < 0.9 m, at the front face (x = 0.82 m) or past it. Ritter's ideal
+    # dam-break front runs at 2 sqrt(g H) = 4.6 m/s and would cover the 1.17 m from the dam to the face in 0.25 s;
+    # a real front is slower (measured here: its foremost particle at 4.1 m/s, p1 wet from 0.46 s at dx = 0.04), so
+    # a run to 0.55 s or more must get there.
+    if not x_min < 0.9:
+        fail(f"the water did not reach the obstacle: foremost fluid at x = {x_min:.3f} m >= 0.9 m")
+    depth = 0.55  # the benchmark's column depth H (m)
+    probes = isph_io.probes(directory)
+    p1 = probes["p1"]
+    k = int(np.argmax(p1))
+    print(f"p1 (front face, z = 0.021 m): peak {p1[k]:.0f} Pa = {p1[k] / (RHO * G * depth):.3f} rho g H at "
+          f"t = {probes['time'][k]:.3f} s; first wet at t = {probes['time'][np.argmax(p1 != 0.0)]:.3f} s")
+    # The probe sits dry until the surge arrives (it reads exactly 0 then, docs/output.md): before 0.2 s not even
+    # Ritter's front (4.6 m/s) can have reached its support, 1.06 m from the dam (the face 1.17 m away, less 2.6 dx).
+    early = probes["time"] < 0.2
+    if not np.all(p1[early] == 0.0):
+        fail("p1 reads a pressure before the water can have reached the obstacle (t < 0.2 s)")
+    # The rise: the surge meets the face at about 4 m/s (measured, above), whose stagnation pressure rho u^2 / 2 is
+    # 8 kPa = 1.5 rho g H; `fraction` (the ctest's 0.5, the stagnation pressure of a flow at only sqrt(g H)) leaves a
+    # factor 3 for the coarse lattice. A probe that stays dry, or that cannot sit on the face, fails (measured at
+    # dx = 0.04: 3.3 rho g H at 0.475 s).
+    if not p1[k] > fraction * RHO * G * depth:
+        fail(f"p1 peaks at {p1[k]:.0f} Pa, not above {fraction} rho g H = {fraction * RHO * G * depth:.0f} Pa")
+
+
 def check_deletion(directory):
     """domain.outside: delete. Every fluid particle is either still there or counted as deleted, in summary.json
     and in log.csv alike; ids are never reused; the wall is untouched; and the PETSc options survive the change
@@ -234,6 +310,9 @@ if __name__ == "__main__":
     elif what == "dam_break":
         check_schema(directory)
         check_dam_break(directory, float(sys.argv[3]))
+    elif what == "dam_break_3d":
+        check_schema(directory)
+        check_dam_break_3d(directory, float(sys.argv[3]))
     elif what == "deletion":
         check_schema(directory)
         check_deletion(directory)
