@@ -2,7 +2,7 @@
 # J. Comput. Phys. 206:363-393). A tank 3.22 m long (x), 1 m wide (y) and 1 m high (z); a water column 1.228 m long,
 # the full width and 0.55 m deep at the +x end (x = 1.992 to 3.22 m), released at t = 0, runs towards -x and hits a
 # box 0.161 m x 0.403 m x 0.161 m standing on the floor, centred across the width (x = 0.6635 to 0.8245 m,
-# y = 0.2985 to 0.7015 m); its face at x = 0.8245 m meets the water at about t = 0.4 s.
+# y = 0.2985 to 0.7015 m); its face at x = 0.8245 m meets the water at about t = 0.46 s (P1 wet, at dx = 0.04).
 #
 # Top: closed (a lid at z = 1 m). The water stays well below 1 m except for the splash up the -x wall after the
 # surge; a lid keeps such a splash in the tank, where with an open top a particle thrown above the computed domain
@@ -11,9 +11,10 @@
 # Pressure probes (Pa): P1..P4 on the obstacle's front face x = 0.8245 m at heights z = 0.021, 0.061, 0.101 and
 # 0.141 m, P5..P8 on its top face z = 0.161 m at x = 0.8035, 0.7635, 0.7235 and 0.6835 m; all at y = 0.471 m, the
 # y the benchmark gives (so P5..P8 are on the same line across the box as P1..P4, 0.029 m off its centre line).
-# A probe on a wall face averages the fluid next to it (docs/case-files.md, probes), here the fluid in front of the
-# face or above the top. Gauges (surface elevation, m) H1..H4 at x = 0.496, 0.992, 1.488 and 2.638 m, y = 0.5 m:
-# H1 behind the obstacle, H4 in the reservoir. The obstacle is its own wall group, so forces.csv has obstacle_fx.
+# A probe on a wall face averages the fluid within a kernel support (2.6 dx) of it (docs/case-files.md, probes): the
+# fluid in front of the face or above the top, and for P4 and P5, less than a support from the front-top edge, both.
+# Gauges (surface elevation, m) H1..H4 at x = 0.496, 0.992, 1.488 and 2.638 m, y = 0.5 m: H1 behind the obstacle,
+# H4 in the reservoir. The obstacle is its own wall group, so forces.csv has obstacle_fx.
 # tools/plot_dam_break_3d.py plots the signals and prints the peaks.
 #
 # Resolution. The fluid lattice fills whole cells from the box's min corner, so where 1.228 m or 0.55 m is not a
