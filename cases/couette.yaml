@@ -15,8 +15,13 @@
 # the fluid and wall boxes span the period exactly so that the lattice is periodic.
 #
 # Numerical choices (measured; docs/validation.md), the same as in cases/poiseuille.yaml:
-# * kernel: the cubic spline with h = 1.3 dx, whose lattice factor of the viscous operator (book eq. 1-7) is 0.9998;
-#   the default Wendland C2 has 0.963, which makes the transient diffuse 3.7% too slowly at every resolution.
+# * kernel: the cubic spline with h = 1.3 dx, whose lattice factor of the viscous operator (book eq. 1-7) is 0.9998.
+#   (The viscous term is now divided by the lattice factor, so the default Wendland C2 does as well in the transient;
+#   the cubic spline stays so that the refinement study keeps its history.)
+# * shifting off (it is on by default): the sliding upper plate gives the concentration gradient of the fluid next
+#   to it a wall-normal part that changes as the plate's lattice passes, and the shifted rows destabilise the steady
+#   profile: with shifting on the L2 error at t = 1 s is 3.4% at L/40 and 8.5% at L/80 (|v_y| up to 0.56 v0), off
+#   0.022% at L/40 (docs/validation.md). A laminar flow on a regular lattice does not need shifting.
 # * pressure_solver.atol = 1e-10: the pressure of this flow is zero up to the discretisation; with the default
 #   atol = 1e-50 CG + BoomerAMG on this pure-Neumann PPE can stop with DIVERGED_INDEFINITE_PC once the residual
 #   reaches its round-off floor (reported as a solver problem); 1e-10 (of the order of the pressure error in Pa)
@@ -41,6 +46,8 @@ time:
   output_interval: 0.0225
 pressure_solver:
   atol: 1.0e-10
+shifting:
+  enabled: false
 geometry:
   - type: wall_box
     group: lower_plate

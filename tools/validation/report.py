@@ -159,7 +159,10 @@ def _channel_setup(case):
     return ["## Couette flow (`cases/couette.yaml`)", "",
             "**Set-up** (Morris et al. 1997): the same channel without body force; at t = 0 the upper plate "
             f"(y = L) starts impulsively at v0 = {channel.V0:g} m/s along x (a moving `wall_box`, whose particles "
-            "wrap around the periodic axis), the lower plate stays fixed.", "",
+            "wrap around the periodic axis), the lower plate stays fixed. Shifting is off in this case (it is on by "
+            "default): with it the steady profile lost its shape, the L2 error at t = 1 s reaching 3.4% at L/40 and "
+            "8.5% at L/80 with |v_y| up to 0.56 v0 (the sliding plate's lattice gives the fluid next to it a "
+            "changing wall-normal concentration gradient); see the comment in the case file.", "",
             "**Reference**: the series solution (Morris et al. eq. 22)", "",
             "    v(y,t) = v0 y/L + sum_n 2 v0/(n pi) (-1)^n sin(n pi y/L) exp(-nu n^2 pi^2 t/L^2)", ""]
 
@@ -203,15 +206,15 @@ def _channel_kernel(res, lattice_factors):
          f"and no particle moves vertically by more than {sci(dy)} dx.", ""]
     w = res["wendland"]
     L += [f"With isph's default kernel (Wendland C2, h = 1.3 dx) the errors are {pct(min(r['l2'] for r in w))} to "
-          f"{pct(max(r['l2'] for r in w))}. The reason is the lattice factor c of the viscous operator "
-          "(book eq. 1-7): on a regular lattice it returns c nu lap(u), with c = "
-          f"{lattice_factors['wendland_c2']:.4f} for the Wendland C2 kernel and "
+          f"{pct(max(r['l2'] for r in w))}. The viscous operator (book eq. 1-7) returns c nu lap(u) on a regular "
+          f"lattice, with c = {lattice_factors['wendland_c2']:.4f} for the Wendland C2 kernel and "
           f"{lattice_factors['cubic_spline']:.4f} for the cubic spline at h = 1.3 dx "
-          "(`tools/validation/lattice.py`; `tests/test_operators.cpp` prints the same number for Wendland C2). c "
-          "does not tend to 1 when dx is refined at fixed h/dx, so with Wendland C2 diffusion is "
-          f"{pct(1 - lattice_factors['wendland_c2'], 1)} too slow and the steady Poiseuille profile "
-          f"{pct(1 / lattice_factors['wendland_c2'] - 1, 1)} too fast at every resolution. The case files therefore "
-          "use the cubic spline.", ""]
+          "(`tools/validation/lattice.py`; `tests/test_operators.cpp` prints the same number for Wendland C2), a "
+          "factor that does not tend to 1 when dx is refined at fixed h/dx. isph divides the viscous term (and the "
+          "PPE's Laplacian) by c (`src/operators/lattice_sums.hpp`), so both kernels diffuse at the right rate; "
+          "before that, Wendland C2 made the steady Poiseuille profile "
+          f"{pct(1 / lattice_factors['wendland_c2'] - 1, 1)} too fast. The case files keep the cubic spline, so "
+          "that the refinement study above stays comparable with its earlier runs.", ""]
     return L
 
 
@@ -280,17 +283,17 @@ def hydrostatic_section(res, runs, out_rel, image_rel):
          "**Reference**: p = rho g (H - y) and particles at rest.", "",
          f"![hydrostatic]({image_rel}/hydrostatic.png)", "",
          "| quantity at t = 10 s | result | target | |", "|---|---|---|---|",
-         f"| relative L2 error of the pressure | {pct(f['l2'])} | < 1% | {status(f['l2'] < HYDROSTATIC_L2_TARGET)} |",
+         f"| relative L2 error of the pressure | {sci(f['l2'])} | < 1% | {status(f['l2'] < HYDROSTATIC_L2_TARGET)} |",
          f"| largest speed / sqrt(g H) | {sci(f['max_speed_ratio'])} ({sci(f['max_speed'])} m/s) | < 1e-3 | "
          f"{status(f['max_speed_ratio'] < HYDROSTATIC_SPEED_TARGET)} |",
          f"| mean particle displacement since t = 0 / dx | {sci(f['mean_drift'])} | < 0.1 | "
          f"{status(f['mean_drift'] < HYDROSTATIC_DRIFT_TARGET)} |",
          f"| largest particle displacement / dx | {sci(f['max_drift'])} | (reported) | |", "",
-         "The pressure error is almost entirely the known first-order offset of the free-surface condition: the "
-         "top particle row is held at p = 0 although it lies dx/2 below the surface, so the pressure is "
-         "rho g dx/2 below hydrostatic everywhere (docs/theory.md), a relative L2 error of (dx/2) sqrt(3) / H = "
-         f"{pct(res['offset'])} at this dx. That is why the case uses dx = {res['dx']:g} m: at twice the spacing "
-         f"the offset alone would be {pct(2 * res['offset'])}.", ""]
+         "Holding the top particle row at p = 0, although it lies dx/2 below the surface, would put the pressure "
+         "rho g dx/2 below hydrostatic everywhere, a relative L2 error of (dx/2) sqrt(3) / H = "
+         f"{pct(res['offset'])} at this dx (the first ISPH core's error). The surface particles carry "
+         "p = (dx/2) |grad p| instead (docs/theory.md), rho g dx/2 in still water, so the error is "
+         f"{sci(f['l2'])}: the PPE solves the hydrostatic field exactly up to the solver tolerance.", ""]
     L += commands_block("Command:", [r.shell_command(out_rel) for r in runs if r.name == "hydrostatic"])
     return L
 
@@ -320,14 +323,15 @@ def update_waves_block(path, waves_lines):
     write_text(path, text)
 
 
-def _introduction(runs, total_seconds, jobs, version):
+def _introduction(runs, total_seconds, jobs, version, note=""):
     return PAGE_HEAD + [
         "This page is written by `tools/validate`, which runs every validation case at its documented "
         "resolution, compares it with its reference and writes this file and the plots in "
         f"`docs/images/validation/`. Regenerate it with `tools/validate` (after `tools/setup`). The last run: "
         f"isph {version}, {len(runs)} runs, {jobs} at a time with one core each (OMP_NUM_THREADS=1), " +
         (f"{total_seconds / 60:.1f} min wall time in all." if np.isfinite(total_seconds) else
-         "its runs made by separate invocations (`--only`), their times in [Run times](#run-times)."), "",
+         "its runs made by separate invocations (`--only`), their times in [Run times](#run-times).") +
+        (" " + note if note else ""), "",
         "Fast versions of each case (coarse or short) are ctest tests with the label `validation` "
         "(`tests/integration/CMakeLists.txt`, checked by `tests/integration/check_validation.py`).", ""]
 
@@ -349,7 +353,7 @@ def _summary(results):
              f"{sw['T_fit']:.4f} s ({sw['period_error'] * 100:+.2f}%) | {status(sw['pass'])} |")
     L.append("| Standing wave | odd-mode amplitude, periods 1-3 (linear theory 0.1 m) | reported | "
              + ", ".join(f"{q['harmonic']:.4f}" for q in sw["odd"]["periods"]) + " m | |")
-    L.append(f"| Hydrostatic | pressure L2 error after 10 s | < 1% | {pct(f['l2'])} | "
+    L.append(f"| Hydrostatic | pressure L2 error after 10 s | < 1% | {sci(f['l2'])} | "
              f"{status(f['l2'] < HYDROSTATIC_L2_TARGET)} |")
     L.append(f"| Hydrostatic | max speed / sqrt(g H) after 10 s | < 1e-3 | {sci(f['max_speed_ratio'])} | "
              f"{status(f['max_speed_ratio'] < HYDROSTATIC_SPEED_TARGET)} |")
@@ -372,8 +376,8 @@ def _run_times(runs, total_seconds):
 
 
 def write_document(path, image_rel, out_rel, results, runs, total_seconds, jobs, version, waves_lines=None,
-                   targets_lines=None):
-    L = _introduction(runs, total_seconds, jobs, version) + _summary(results) + (targets_lines or [])
+                   targets_lines=None, note=""):
+    L = _introduction(runs, total_seconds, jobs, version, note) + _summary(results) + (targets_lines or [])
     for case in channel.CASES:
         L += channel_section(case, results[case], runs, out_rel, image_rel, results["lattice"])
     L += standing_wave_section(results["standing_wave"], runs, out_rel, image_rel)

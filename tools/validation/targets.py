@@ -188,7 +188,7 @@ def section(r):
          f"| collisions per fluid particle and step, dam break to 0.6 s (dx = 5, 2.5 mm) | 10-15% of particles | "
          f"{100 * col['dam_break_impact']:.3f}%, {100 * col['dam_break_impact_fine']:.3f}% | below 0.1% | "
          f"{_met(max(col.values()) < COLLISION_TARGET)} |",
-         f"| hydrostatic L2 vs rho g (eta - y), dx = 5 mm, 2D, 10 s | 0.87% | {100 * r['hydrostatic']:.4f}% | "
+         f"| hydrostatic L2 vs rho g (eta - y), dx = 5 mm, 2D, 10 s | 0.87% | {r['hydrostatic']:.1e} | "
          f"below 0.2% | {_met(r['hydrostatic'] < HYDROSTATIC_TARGET)} |",
          "| hydrostatic, 3D | 4.3% | the ctest `hydrostatic_3d_isph` (dx = 0.05 m) asserts below 0.2% | below 0.2% "
          "| see the ctest |",

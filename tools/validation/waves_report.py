@@ -387,8 +387,8 @@ def _shifting_effects(off, on):
          + ", ".join(f"{x:.4f}" for x in sn["odd_amplitudes"]) + " | (0.1 m initially) |",
          f"| standing wave, dx = 0.02 m | fitted amplitude decay rate gamma (1/s; < 0: growth) | "
          f"{so['gamma']:+.4f} | {sn['gamma']:+.4f} | physical 2 nu k^2 = 2e-5 |",
-         f"| hydrostatic, 10 s (the ctest `hydrostatic_10s_narrow`) | pressure L2 error | {100 * ho['l2']:.3f}% | "
-         f"{100 * hn['l2']:.3f}% | < 1% |",
+         f"| hydrostatic, 10 s (the ctest `hydrostatic_10s_narrow`) | pressure L2 error | {ho['l2']:.1e} | "
+         f"{hn['l2']:.1e} | < 1% |",
          f"| hydrostatic, 10 s | max speed / sqrt(g H) | {ho['max_speed_ratio']:.2e} | {hn['max_speed_ratio']:.2e} | "
          "< 1e-3 |",
          f"| hydrostatic, 10 s | mean drift / dx | {ho['mean_drift']:.2e} | {hn['mean_drift']:.2e} | < 0.1 |",
