@@ -43,10 +43,14 @@ isph_parallel_case(hydrostatic solver "${isph_rtol_100}" "position velocity pres
 isph_parallel_case(poiseuille perturbed "--set pressure_solver.atol=1e-6" "position velocity" cases/poiseuille.yaml
                    --set time.end=0.0225 --set time.output_interval=0.0045)
 
-# The coarse dam break (dx = 20 mm) to t = 0.3 s, before the surge reaches the far wall (at 0.45 s the impact
-# starts to amplify differences faster than the solver-tolerance argument covers).
+# The coarse dam break (dx = 20 mm) to t = 0.25 s, while the solver-tolerance argument covers the differences. From
+# about 0.25 s the tip of the surge runs along the bed within dx/2 of the floor, where the wall contact constraint
+# switches on and off (it removes the velocity into the wall: a jump, not a continuous function of position), and
+# the differences from the serial run grow a hundredfold in 0.05 s (measured with the equal steps before frames:
+# 2.7e-5 m at 0.25 s, 2.6e-3 m at 0.3 s on 2 ranks, the rtol/100 run 3.5e-6 and 1.5e-5); at 0.45 s the impact
+# amplifies them further.
 isph_parallel_case(dam_break solver "${isph_rtol_100}" "position velocity pressure" cases/dam_break.yaml
-                   --set particle_spacing=0.02 --set time.end=0.3 --set time.output_interval=0.05)
+                   --set particle_spacing=0.02 --set time.end=0.25 --set time.output_interval=0.05)
 
 # The same with WCSPH (an explicit scheme: round-off only, measured against another reorder interval).
 isph_parallel_case(dam_break_wcsph perturbed "--set neighbours.reorder_interval=7" "position velocity pressure"
@@ -62,13 +66,13 @@ isph_parallel_case(piston solver "${isph_rtol_100}" "position velocity pressure"
                    --set time.output_interval=0.1)
 
 # Restarts on another number of ranks: the ISPH dam break on 2 ranks to t = 0.15 s, continued on 1 and on 4 ranks to
-# 0.3 s, against the serial run as above; and the serial run's frames continued on 2 ranks.
+# 0.25 s, against the serial run as above; and the serial run's frames continued on 2 ranks.
 foreach(pair "2;1" "2;4" "1;2")
   list(GET pair 0 n)
   list(GET pair 1 m)
   isph_parallel_test(mpi_restart_np${n}_to_np${m} restart dam_break
                      "N=${n};M=${m};T1=0.15;SCHEME=solver;FIELDS=position velocity pressure" cases/dam_break.yaml
-                     --set particle_spacing=0.02 --set time.end=0.3 --set time.output_interval=0.05)
+                     --set particle_spacing=0.02 --set time.end=0.25 --set time.output_interval=0.05)
   set_tests_properties(mpi_restart_np${n}_to_np${m} PROPERTIES FIXTURES_REQUIRED mpi_dam_break PROCESSORS 2)
 endforeach()
 

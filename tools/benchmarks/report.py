@@ -571,6 +571,11 @@ def _parallel(w, par):
               f"{part.get('imbalance_mean', 1.0):.3f} | {r['peak_rss_bytes_largest_rank'] / 2**20:.0f} | "
               f"{r['other_load_cores']:.2f}{mark} |")
         w("")
+        w("The 1-rank row is the present code. The single-process runs of [Time to solution](#time-to-solution-the-"
+          "classic-dam-break) and of the size sweep are older (their dates are in [Runs on this page]"
+          "(#runs-on-this-page), with their commits) and predate the ISPH core of the ISPH-core issue, which takes "
+          "more steps and more work per step on this case (implicit wall unknowns, GMRES, shifting on).")
+        w("")
         for r in classics:
             per = r.get("stage_seconds_per_rank", {})
             if r["ranks"] > 1 and per:
