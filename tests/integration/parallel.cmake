@@ -57,6 +57,11 @@ isph_parallel_case(dam_break_wcsph perturbed "--set neighbours.reorder_interval=
                    cases/dam_break.yaml --set scheme=wcsph --set particle_spacing=0.02 --set time.end=0.3
                    --set time.output_interval=0.05)
 
+# The same with Riemann-SPH (the weakly compressible base shared with WCSPH, its own pair rates).
+isph_parallel_case(dam_break_riemann perturbed "--set neighbours.reorder_interval=7" "position velocity pressure"
+                   cases/dam_break.yaml --set scheme=riemann --set particle_spacing=0.02 --set time.end=0.3
+                   --set time.output_interval=0.05)
+
 # Moving walls across rank boundaries: the sloshing tank (the whole tank sways, cases/sloshing.yaml at dx = 20 mm)
 # for 0.6 s and the piston wavemaker (a paddle, cases/wavemaker.yaml at dx = 50 mm) for 1 s.
 isph_parallel_case(sloshing solver "${isph_rtol_100}" "position velocity pressure" cases/sloshing.yaml
