@@ -155,18 +155,23 @@ def check_hydrostatic_weakly_compressible(directory, depth, speed_bound):
         fail(f"max speed {speed:.3e} >= {speed_bound} sqrt(g H)")
 
 
+def conserved_fluid_positions(files, first, n_fluid):
+    """(path, fluid positions) of every frame, after checking that the fluid count and the ids are those of `first`."""
+    for path in files:
+        d = isph_io.load_frame(path)
+        fluid = d["kind"] == 0
+        if int(fluid.sum()) != n_fluid or not np.array_equal(d["id"], first["id"]):
+            fail(f"{path}: particle count or ids changed ({int(fluid.sum())} fluid, expected {n_fluid})")
+        yield path, d["position"][fluid]
+
+
 def check_dam_break(directory, x_wall):
     files = frames(directory)
     dx = float(sys.argv[4]) if len(sys.argv) > 4 else 0.02
     first = isph_io.load_frame(files[0])
     n_fluid = int(np.sum(first["kind"] == 0))
     fronts = []
-    for path in files:
-        d = isph_io.load_frame(path)
-        fluid = d["kind"] == 0
-        if int(fluid.sum()) != n_fluid or not np.array_equal(d["id"], first["id"]):
-            fail(f"{path}: particle count or ids changed ({int(fluid.sum())} fluid, expected {n_fluid})")
-        x = d["position"][fluid]
+    for path, x in conserved_fluid_positions(files, first, n_fluid):
         # Nothing goes through a wall: no fluid centre more than 0.1 dx behind the faces x = 0, x = x_wall, y = 0
         # (the ISPH-core issue's target; the wall contact constraint, src/boundary/wall_contact.cpp, keeps centres
         # on the fluid side of the faces, the pair collision model alone let them reach the first wall layer).
@@ -214,12 +219,7 @@ def check_dam_break_3d(directory, fraction):
     tol = 0.1 * dx
     worst_tank = worst_box = -np.inf
     x_min = np.inf
-    for path in files:
-        d = isph_io.load_frame(path)
-        fluid = d["kind"] == 0
-        if int(fluid.sum()) != n_fluid or not np.array_equal(d["id"], first["id"]):
-            fail(f"{path}: particle count or ids changed ({int(fluid.sum())} fluid, expected {n_fluid})")
-        x = d["position"][fluid]
+    for path, x in conserved_fluid_positions(files, first, n_fluid):
         # Depth behind the tank's six faces (positive: behind the face).
         behind_tank = np.maximum(tank_lo - x, x - tank_hi).max()
         # Depth inside the obstacle: the distance to its nearest face (front, back, sides, top; the bottom stands
