@@ -2,7 +2,8 @@
  *
  * Solves the 2D 5-point Laplacian with exactly N unknowns on a grid of rows of m = ceil(sqrt(N)) points (the
  * last row possibly shorter; homogeneous Dirichlet boundary all round, matrix scaled to 4 on the diagonal and -1
- * off it) with the solver isph uses by default
+ * off it), or with -dim 3 the 3D 7-point Laplacian on planes of m x m points, m = ceil(cbrt(N)) (the last plane
+ * possibly partial; 6 on the diagonal), with the solver isph uses by default
  * for its pressure Poisson equation: PETSc KSPCG preconditioned by hypre BoomerAMG (PCHYPRE), built with the
  * same PETSc. The right-hand side is random (uniform in [-1, 1], fixed seed; -rhs smooth gives
  * sin(pi x) sin(pi y) instead), the initial guess is zero, and the relative tolerance is isph's default
@@ -20,7 +21,8 @@
  *   {"n_unknowns": 160000, "grid": 400, "nnz": 798400, "iterations": 5, "rtol": 1e-08, ...,
  * "seconds_per_unknown": 9.5e-07, ...}
  *
- * Usage: bench_floor -n N [-repeat R] [-min_seconds T] [-rhs random|smooth] [-floor_ksp_view] [-ksp_* ...] [-pc_* ...]
+ * Usage: bench_floor -n N [-dim 2|3] [-repeat R] [-min_seconds T] [-rhs random|smooth] [-floor_ksp_view] [-ksp_* ...]
+ * [-pc_* ...]
  */
 #include <math.h>
 #include <petscksp.h>
@@ -35,41 +37,49 @@ static int compare_double(const void* a, const void* b) {
 
 int main(int argc, char** argv) {
   PetscCall(PetscInitialize(&argc, &argv, NULL,
-                            "bench_floor: KSPCG + hypre BoomerAMG on a 2D 5-point Laplacian (see the file header)\n"));
-  PetscInt n_target = 10000, repeat = 3;
+                            "bench_floor: KSPCG + hypre BoomerAMG on a 2D 5-point or 3D 7-point Laplacian "
+                            "(see the file header)\n"));
+  PetscInt n_target = 10000, repeat = 3, dim = 2;
   PetscReal min_seconds = 0.0;
   char rhs_kind[32] = "random";
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-n", &n_target, NULL));
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-dim", &dim, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-repeat", &repeat, NULL));
+  if (dim != 2 && dim != 3) SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-dim must be 2 or 3");
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-min_seconds", &min_seconds, NULL));
   PetscCall(PetscOptionsGetString(NULL, NULL, "-rhs", rhs_kind, sizeof rhs_kind, NULL));
   if (repeat < 1) repeat = 1;
-  /* Exactly N unknowns: rows of m = ceil(sqrt(N)) grid points, the last row possibly shorter. */
-  const PetscInt n = n_target > 4 ? n_target : 4;
-  const PetscInt m = (PetscInt)ceil(sqrt((double)n) - 1e-9);
+  /* Exactly N unknowns: rows of m = ceil(sqrt(N)) grid points, the last row possibly shorter (2D), or planes of
+   * m x m points, m = ceil(cbrt(N)), the last plane possibly partial (3D). */
+  const PetscInt n = n_target > 8 ? n_target : 8;
+  const PetscInt m = dim == 2 ? (PetscInt)ceil(sqrt((double)n) - 1e-9) : (PetscInt)ceil(cbrt((double)n) - 1e-9);
   const double hx = 1.0 / (double)(m + 1);
+  const PetscInt stencil = 2 * dim + 1;
 
-  /* Assemble the matrix: row r = i + m j; 4 on the diagonal, -1 for each of the 4 neighbours inside the grid. */
+  /* Assemble the matrix: row r = i + m j (+ m^2 k in 3D); 2 dim on the diagonal, -1 for each neighbour inside the
+   * grid (a neighbour index at or past n is outside the partial last row or plane). */
   double t0 = MPI_Wtime();
   Mat a;
   PetscCall(MatCreate(PETSC_COMM_WORLD, &a));
   PetscCall(MatSetSizes(a, PETSC_DECIDE, PETSC_DECIDE, n, n));
   PetscCall(MatSetType(a, MATAIJ));
-  PetscCall(MatSeqAIJSetPreallocation(a, 5, NULL));
-  PetscCall(MatMPIAIJSetPreallocation(a, 5, NULL, 2, NULL));
+  PetscCall(MatSeqAIJSetPreallocation(a, stencil, NULL));
+  PetscCall(MatMPIAIJSetPreallocation(a, stencil, NULL, 2 * (dim - 1), NULL));
   PetscCall(MatSetFromOptions(a));
   PetscInt lo, hi;
   PetscCall(MatGetOwnershipRange(a, &lo, &hi));
   for (PetscInt r = lo; r < hi; ++r) {
-    const PetscInt i = r % m, j = r / m;
-    PetscInt cols[5];
-    PetscScalar vals[5];
+    const PetscInt i = r % m, j = (r / m) % m, l = r / (m * m);
+    PetscInt cols[7];
+    PetscScalar vals[7];
     PetscInt k = 0;
-    if (j > 0) cols[k] = r - m, vals[k++] = -1.0;
+    if (dim == 3 && l > 0) cols[k] = r - m * m, vals[k++] = -1.0;
+    if (j > 0 || (dim == 2 && l > 0)) cols[k] = r - m, vals[k++] = -1.0;
     if (i > 0) cols[k] = r - 1, vals[k++] = -1.0;
-    cols[k] = r, vals[k++] = 4.0;
+    cols[k] = r, vals[k++] = 2.0 * dim;
     if (i < m - 1 && r + 1 < n) cols[k] = r + 1, vals[k++] = -1.0;
-    if (r + m < n) cols[k] = r + m, vals[k++] = -1.0;
+    if ((dim == 2 || j < m - 1) && r + m < n) cols[k] = r + m, vals[k++] = -1.0;
+    if (dim == 3 && r + m * m < n) cols[k] = r + m * m, vals[k++] = -1.0;
     PetscCall(MatSetValues(a, 1, &r, k, cols, vals, INSERT_VALUES));
   }
   PetscCall(MatAssemblyBegin(a, MAT_FINAL_ASSEMBLY));
@@ -85,8 +95,9 @@ int main(int argc, char** argv) {
     PetscScalar* bb;
     PetscCall(VecGetArray(b, &bb));
     for (PetscInt r = lo; r < hi; ++r) {
-      const PetscInt i = r % m, j = r / m;
-      bb[r - lo] = hx * hx * sin(M_PI * (i + 1) * hx) * sin(M_PI * (j + 1) * hx);
+      const PetscInt i = r % m, j = dim == 2 ? r / m : (r / m) % m, l = r / (m * m);
+      bb[r - lo] =
+          hx * hx * sin(M_PI * (i + 1) * hx) * sin(M_PI * (j + 1) * hx) * (dim == 3 ? sin(M_PI * (l + 1) * hx) : 1.0);
     }
     PetscCall(VecRestoreArray(b, &bb));
   } else {
@@ -157,14 +168,15 @@ int main(int argc, char** argv) {
   PetscMPIInt size;
   PetscCall(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD,
-                        "{\"n_unknowns\": %" PetscInt_FMT ", \"grid\": %" PetscInt_FMT ", \"nnz\": %.0f, "
+                        "{\"n_unknowns\": %" PetscInt_FMT ", \"dim\": %" PetscInt_FMT ", \"grid\": %" PetscInt_FMT
+                        ", \"nnz\": %.0f, "
                         "\"ksp\": \"%s\", \"pc\": \"%s\", \"rhs\": \"%s\", \"rtol\": %g, \"atol\": %g, "
                         "\"iterations\": %" PetscInt_FMT ", \"converged_reason\": \"%s\", \"residual\": %.6g, "
                         "\"repeats\": %" PetscInt_FMT ", \"assemble_seconds\": %.6g, \"setup_seconds\": %.6g, "
                         "\"solve_seconds\": %.6g, \"seconds\": %.6g, \"fastest_seconds\": %.6g, "
                         "\"seconds_per_unknown\": %.6g, \"setup_seconds_per_unknown\": %.6g, "
                         "\"solve_seconds_per_unknown\": %.6g, \"n_processes\": %d}\n",
-                        n, m, info.nz_used, ksp_name, pc_name, rhs_kind, (double)rtol, (double)atol, iterations,
+                        n, dim, m, info.nz_used, ksp_name, pc_name, rhs_kind, (double)rtol, (double)atol, iterations,
                         KSPConvergedReasons[reason], (double)residual, done, t_assemble, median_setup, median_solve,
                         median_total, best_total, median_total / n, median_setup / n, median_solve / n, (int)size));
   free(setup);
