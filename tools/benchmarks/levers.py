@@ -3,6 +3,8 @@
   tools/bench_levers                      every lever (about 15 min on a quiet 2-core machine)
   tools/bench_levers --only reuse1,coo    some of them (names as in LEVERS below)
   tools/bench_levers --report             only re-render docs/benchmarks.md (tools/bench_report.py)
+  tools/bench_levers --3d                 the 3D lever set instead (levers_3d.py: the BoomerAMG settings on the 3D
+                                          dam break, about 20 CPU minutes); --3d --only, --3d --report likewise
 
 Each lever is one run of the main dam break (cases/dam_break.yaml, 10 368 particles) to t = 0.6 s, which takes
 in the collapse, the surge and the first impact on the right wall, with one OpenMP thread. A run is compared with
@@ -10,25 +12,28 @@ the default settings by numbers that do not depend on how busy the machine is (s
 BoomerAMG setups) and by the CPU seconds of the process (user + system, from wait4), which depend on it much less
 than wall time does. The prediction of each lever was written in LEVERS before it was first measured.
 
-Writes out/bench/levers.json (a copy goes to docs/images/benchmarks/), which tools/bench_report.py renders.
+Writes out/bench/levers.json (levers_3d.json with --3d; a copy goes to docs/images/benchmarks/), which
+tools/bench_report.py renders. --end T runs every lever to t = T instead (a short run tests the pipeline; the JSON
+records the end time).
 """
 import argparse
 import json
 import os
 import subprocess
 import sys
+from typing import NamedTuple
 
 from validation import isph_io
 
-from . import ROOT, report
+from . import ROOT, levers_3d, report
 from .machine import build_info, machine_info
 from .measure import parse_log_view, run_measured
 
 # name, what it changes (isph arguments), prediction written before the measurement.
 LEVERS = [
-    ("default", [], "The reference, the defaults after this study: CG + BoomerAMG with HMIS coarsening, ext+i "
-     "interpolation and P_max 4, rtol 1e-8, hierarchy reused for up to 5 steps, row-by-row assembly with exact "
-     "preallocation, reorder every 10 steps, cfl 0.25."),
+    ("default", [], "The reference, the defaults after this study: GMRES (preconditioned on the right) + "
+     "BoomerAMG with HMIS coarsening, ext+i interpolation and P_max 4, rtol 1e-8, hierarchy reused for up to 5 "
+     "steps, row-by-row assembly with exact preallocation, reorder every 10 steps, cfl 0.25."),
     ("falgout", ["-ppe_pc_hypre_boomeramg_coarsen_type", "Falgout", "-ppe_pc_hypre_boomeramg_interp_type",
                  "classical", "-ppe_pc_hypre_boomeramg_P_max", "0"],
      "hypre's own defaults (Falgout coarsening, classical interpolation, no truncation), isph's first choice: a "
@@ -97,11 +102,33 @@ DECISIONS = {
 CASE = "cases/dam_break.yaml"
 END_TIME = 0.6
 
-def measure(name, args, isph, work):
-    out = os.path.join(work, "levers", name)
+
+class LeverSet(NamedTuple):
+    """One set of levers on one case: what is run, where its runs and its JSON file go, and how it is read."""
+    command: str           # the tools/bench_levers command that measures the set
+    json_name: str         # in the work directory (out/bench/)
+    run_dir: str           # the runs' output directories, one per lever, below the work directory
+    case: str
+    case_args: list        # isph arguments of every run of the set (besides time.end and the output switches)
+    end_time: float
+    levers: list           # (name, isph arguments, prediction)
+    decisions: dict        # name -> what the measurement showed
+    accuracy_levers: set   # checked against the fast validation tests with --validate
+    noise_twin: str        # a lever that does exactly the solver work of default: its difference is the noise
+
+
+SET_2D = LeverSet("tools/bench_levers", "levers.json", "levers", CASE, [], END_TIME, LEVERS, DECISIONS,
+                  ACCURACY_LEVERS, "coo")
+SET_3D = LeverSet("tools/bench_levers --3d", "levers_3d.json", "levers_3d", levers_3d.CASE, levers_3d.CASE_ARGS,
+                  levers_3d.END_TIME, levers_3d.LEVERS_3D, levers_3d.DECISIONS_3D, set(), "default_again")
+
+
+def measure(name, args, isph, work, lever_set, end_time):
+    """One run of the set's case with the lever's arguments, with its CPU time and what collect() reads."""
+    out = os.path.join(work, lever_set.run_dir, name)
     os.makedirs(out, exist_ok=True)
-    cmd = [isph, "run", CASE, "--out", out, "--set", f"time.end={END_TIME}", "--set", "output.frames=false",
-           "--set", "time.output_interval=1000", "-log_view", *args]
+    cmd = [isph, "run", lever_set.case, "--out", out, *lever_set.case_args, "--set", f"time.end={end_time}",
+           "--set", "output.frames=false", "--set", "time.output_interval=1000", "-log_view", *args]
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_MCA_btl="self,vader")
     m = run_measured(cmd, env, os.path.join(out, "stdout.txt"), os.path.join(out, "stderr.txt"), cwd=ROOT)
     record = {"name": name, "args": args, "command": " ".join(["OMP_NUM_THREADS=1", "build/isph", *cmd[1:]]),
@@ -123,6 +150,7 @@ def collect(out):
         events = parse_log_view(f.read())
     return dict(
         steps=summary["steps"],
+        n_particles=summary["n_particles"]["fluid"] + summary["n_particles"]["wall"],
         ppe_iterations_total=int(sum(r["ksp_iterations"] for r in rows)),
         ppe_iterations_mean=sum(r["ksp_iterations"] for r in rows) / max(len(rows), 1),
         amg_setups=events.get("PCSetUp", (0, 0.0))[0],
@@ -152,60 +180,74 @@ def parse_args():
     parser.add_argument("--report", action="store_true")
     parser.add_argument("--validate", action="store_true", help="also run the fast validation tests for the "
                         "levers that change accuracy (needs the tests built in build/)")
+    parser.add_argument("--3d", dest="three_d", action="store_true",
+                        help="the 3D lever set (levers_3d.py) instead of the 2D one")
+    parser.add_argument("--end", type=float, default=None,
+                        help="run every lever to this time instead of the set's end time (a short pipeline test)")
     return parser.parse_args()
 
 
-def recollect(path, out):
+def header(lever_set, end_time, isph):
+    """What levers.json says about its set besides the records: the report renders from these alone."""
+    return {"command": lever_set.command, "case": lever_set.case, "case_args": lever_set.case_args,
+            "end_time": end_time, "noise_twin": lever_set.noise_twin, "machine": machine_info(),
+            "build": build_info(isph)}
+
+
+def recollect(path, out, lever_set):
     """--report: re-read every run's files (the counts and times are recomputed, the measured CPU time kept) and
-    the decisions of DECISIONS into levers.json."""
+    the decisions of the set into its JSON file."""
     levers = json.load(open(path))
-    names = [name for name, _, _ in LEVERS]
+    names = [name for name, _, _ in lever_set.levers]
     levers["records"] = [r for r in levers["records"] if r["name"] in names]
     for rec in levers["records"]:
-        rec["decision"] = DECISIONS.get(rec["name"], "")
-        run = os.path.join(out, "levers", rec["name"])
+        rec["decision"] = lever_set.decisions.get(rec["name"], "")
+        run = os.path.join(out, lever_set.run_dir, rec["name"])
         if rec["returncode"] == 0 and os.path.exists(os.path.join(run, "summary.json")):
             rec.update(collect(run))
     with open(path, "w") as f:
         json.dump(levers, f, indent=1)
 
 
-def measure_levers(args, path):
-    """Measure the chosen levers (all by default) and merge them into levers.json, in the order of LEVERS."""
+def measure_levers(args, path, lever_set):
+    """Measure the chosen levers (all by default) and merge them into the set's JSON file, in the set's order."""
     isph = os.path.join(ROOT, "build", "isph")
     if not os.access(isph, os.X_OK):
         sys.exit("tools/bench_levers: build/isph not found: run tools/setup first")
-    chosen = [x for x in args.only.split(",") if x] or [name for name, _, _ in LEVERS]
-    unknown = set(chosen) - {name for name, _, _ in LEVERS}
+    order = [name for name, _, _ in lever_set.levers]
+    chosen = [x for x in args.only.split(",") if x] or order
+    unknown = set(chosen) - set(order)
     if unknown:
         sys.exit(f"tools/bench_levers: unknown lever(s) {sorted(unknown)}")
-    old = {r["name"]: r for r in json.load(open(path))["records"]} if os.path.exists(path) else {}
-    for name, lever_args, prediction in LEVERS:
+    end_time = lever_set.end_time if args.end is None else args.end
+    old = json.load(open(path)) if os.path.exists(path) else {}
+    # Records of another end time are not comparable with these: a set is measured at one end time.
+    old = {r["name"]: r for r in old.get("records", [])} if old.get("end_time") == end_time else {}
+    for name, lever_args, prediction in lever_set.levers:
         if name not in chosen:
             continue
         print(f"tools/bench_levers: {name} ...", flush=True)
-        rec = measure(name, lever_args, isph, args.out)
+        rec = measure(name, lever_args, isph, args.out, lever_set, end_time)
         rec["prediction"] = prediction
-        rec["decision"] = DECISIONS.get(name, "")
-        if args.validate and name in ACCURACY_LEVERS:
+        rec["decision"] = lever_set.decisions.get(name, "")
+        if args.validate and name in lever_set.accuracy_levers:
             rec["validation"] = validate(lever_args)
         old[name] = rec
         print(f"  cpu {rec['cpu_seconds']:.1f} s, steps {rec.get('steps')}, iterations "
               f"{rec.get('ppe_iterations_total')}, AMG setups {rec.get('amg_setups')}", flush=True)
-    order = [name for name, _, _ in LEVERS]
     records = sorted((r for r in old.values() if r["name"] in order), key=lambda r: order.index(r["name"]))
     os.makedirs(args.out, exist_ok=True)
     with open(path, "w") as f:
-        json.dump({"case": CASE, "end_time": END_TIME, "machine": machine_info(),
-                   "build": build_info(isph), "records": records}, f, indent=1)
+        json.dump(dict(header(lever_set, end_time, isph), records=records), f, indent=1)
 
 
 def main():
     args = parse_args()
-    path = os.path.join(args.out, "levers.json")
+    lever_set = SET_3D if args.three_d else SET_2D
+    path = os.path.join(args.out, lever_set.json_name)
     if args.report and os.path.exists(path):
-        recollect(path, args.out)
+        recollect(path, args.out, lever_set)
     if not args.report:
-        measure_levers(args, path)
+        measure_levers(args, path, lever_set)
     report.render(args.out, ROOT)
     print(f"tools/bench_levers: wrote {path} and docs/benchmarks.md")

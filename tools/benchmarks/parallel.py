@@ -14,16 +14,13 @@
 Writes WORK/parallel.json; docs/benchmarks.md renders it (report.py).
 """
 import datetime
-import math
 import os
 import sys
 
 from validation import isph_io
 
 from . import ROOT, STAGES
-from .dam_break import CFL, CLASSIC_CASE, FRONT_SPEED, H_OVER_DX, spacing_for
-
-CASE_3D = os.path.join(ROOT, "cases", "dam_break_3d.yaml")
+from .dam_break import CASE_3D, CLASSIC_CASE, FRONT_SPEED, FRONT_SPEED_3D, fixed_dt, spacing_for
 from .machine import build_info, machine_info, now, write_json
 from .measure import run_measured
 
@@ -37,11 +34,6 @@ def per_rank_stage_seconds(run_a, run_b, steps):
     a = run_a["summary"]["stage_seconds_per_rank"]
     b = run_b["summary"]["stage_seconds_per_rank"]
     return {s: [(tb - ta) / steps for ta, tb in zip(a.get(s, []), b.get(s, []))] for s in STAGES if s in b}
-
-
-def fixed_dt(dx, speed):
-    """dt = cfl h / U rounded down to a multiple of 2^-24 s, so that k dt is exact (as the size sweep)."""
-    return math.floor(CFL * H_OVER_DX * dx / speed * 2**24) / 2**24
 
 
 def measure(bench, target, ranks, case=None, dx=None, dt=None, tag=None):
@@ -144,7 +136,7 @@ def run(bench):
     three_d = []
     if not a.no_parallel_3d:
         dx3 = 0.02
-        dt3 = fixed_dt(dx3, 2.0 * math.sqrt(9.81 * 0.55))
+        dt3 = fixed_dt(dx3, FRONT_SPEED_3D)
         three_d = [measure(bench, None, r, case=CASE_3D, dx=dx3, dt=dt3, tag=f"mpi_3d_r{r}") for r in a.parallel_ranks]
     classics = [] if a.no_parallel_classic else [classic(bench, r) for r in a.parallel_ranks]
     result = {

@@ -3,8 +3,8 @@ write: one function per section of the page.
 
     /usr/bin/python3 tools/bench_report.py [WORK_DIR]     (default out/bench; `tools/bench --report` does the same)
 
-Every number in docs/benchmarks.md comes from WORK_DIR/bench.json, bench_run.json, classic.json and levers.json; the
-file is overwritten, so edit this module, not the Markdown.
+Every number in docs/benchmarks.md comes from WORK_DIR/bench.json, bench_run.json, bench_3d.json, classic.json,
+parallel.json, levers.json and levers_3d.json; the file is overwritten, so edit this module, not the Markdown.
 """
 import json
 import os
@@ -53,10 +53,12 @@ def plot_cost(plt, recs, image_dir):
     """Cost per particle-step of the full step and of every stage against N, with the floor."""
     n = [r["n_particles"] for r in recs]
     fig, ax = plt.subplots(figsize=(9.5, 5.2))
-    markers = "os^vD<>"
+    markers = "os^vD<>p"
     for k, s in enumerate(STAGES):
+        if not all(r["stage_seconds_per_particle_step"].get(s) for r in recs):
+            continue  # not measured (older records) or 0 (shifting off): nothing to draw on a log scale
         y = [r["stage_seconds_per_particle_step"][s] * 1e6 for r in recs]
-        ax.loglog(n, y, marker=markers[k], ms=4, lw=1, label=s)
+        ax.loglog(n, y, marker=markers[k % len(markers)], ms=4, lw=1, label=s)
     ax.loglog(n, [r["seconds_per_particle_step"] * 1e6 for r in recs], "k-o", lw=2.2, label="full step")
     fl = [(r["n_particles"], r["floor_seconds_per_unknown"] * 1e6) for r in recs if r.get("floor_seconds_per_unknown")]
     if fl:
@@ -132,19 +134,26 @@ def whole_run(r, base):
 
 
 def render_levers(w, levers):
-    """The lever table of tools/bench_levers (levers.json): prediction first, then the measured outcome."""
+    """The lever table of one lever set (levers.json, levers_3d.json): prediction first, then the measured
+    outcome. Files written before the sets had a header of their own are the 2D set."""
     recs = levers["records"]
     base = next((r for r in recs if r["name"] == "default" and r["returncode"] == 0), None)
-    w(f"`tools/bench_levers` runs `{levers['case']}` (10 368 particles) to t = {levers['end_time']} s once per lever,")
+    command = levers.get("command", "tools/bench_levers")
+    twin = levers.get("noise_twin", "coo")
+    n = next((r["n_particles"] for r in recs if r.get("n_particles")), 10_368)
+    case_args = " ".join(levers.get("case_args", []))
+    w(f"`{command}` runs `{levers['case']}`{f' with `{case_args}`' if case_args else ''} ({fmt_n(n)} particles) "
+      f"to t = {levers['end_time']} s once per lever,")
     w("one thread, frames off. Steps, PPE iterations and BoomerAMG setups do not depend on the machine's load; *CPU*")
     w("is the process's user + system time, which depends on it less than wall time does (*other load*, in cores, is")
     w("what other processes used meanwhile). Each")
-    w("prediction was written in `tools/bench_levers` before the lever was first measured.")
+    w(f"prediction was written in `{command}` before the lever was first measured.")
     w("")
     w("*Solve per step* is (PCSetUp + KSPSolve) / steps in units of the same run's cost of one product with the")
     w("PPE matrix (the PETSc `MatMult` event: time / count). The unit is the same computation in every lever, and a")
     w("ratio of two times from one run hardly depends on the load, so this column is what the levers are judged by;")
-    w("*one setup* is a BoomerAMG setup in the same unit. The `coo` lever does exactly the solver work of `default`,")
+    w(f"*one setup* is a BoomerAMG setup in the same unit. The `{twin}` lever does exactly the solver work of "
+      "`default`,")
     w("so the difference between those two rows is the measurement's noise.")
     w("")
     w("*Solve, whole run* multiplies by the steps, for levers that change the step count (the time step).")
@@ -153,7 +162,8 @@ def render_levers(w, levers):
     w("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in recs:
         if r["returncode"] != 0:
-            w(f"| `{r['name']}` | failed (status {r['returncode']}) | | | | | | | |")
+            w(f"| `{r['name']}` | failed (status {r['returncode']}) | | | | | | | | | {r['cpu_seconds']:.1f} | "
+              f"{r['other_load_cores']:.2f} |")
             continue
         w(f"| `{r['name']}` | {r['steps']} | {r['ppe_iterations_mean']:.2f} | {r['amg_setups']} | "
           f"{setup_units(r):.0f} | {solve_units(r):.0f} | "
@@ -173,6 +183,8 @@ def render_levers(w, levers):
                             "failed " + ", ".join(f"`{t}`" for t in v["failed"]) + ": not taken")
             w(f"- `{r['name']}`: {v['summary']}; {verdict_text}.")
         w("")
+    _machine_lines(w, levers["machine"], levers["build"])
+    w("")
     w("Predictions, arguments and decisions:")
     w("")
     for r in recs:
@@ -185,7 +197,7 @@ def render_levers(w, levers):
 # The page, one function per section; each appends its lines with w
 
 
-def _title(w, records, classic):
+def _title(w, records, classic, three_d):
     """Title, the generated-file note and, when runs were taken under load, the provisional banner."""
     w("# Benchmarks")
     w("")
@@ -193,11 +205,12 @@ def _title(w, records, classic):
     w("     tools/benchmarks/report.py and run `tools/bench --report`. -->")
     w("")
     w("This page is written by `tools/bench`. Every number on it is that script's output, copied from the JSON files")
-    w("it writes (`out/bench/bench.json`, `bench_run.json`, `classic.json`; copies in `docs/images/benchmarks/`).")
+    w("it writes (`out/bench/bench.json`, `bench_run.json`, `bench_3d.json`, `classic.json`; copies in")
+    w("`docs/images/benchmarks/`).")
     w("")
     busy = []
-    if records:
-        busy += [r for r in records if r.get("other_load_cores", 0) > LOAD_LIMIT]
+    for recs in (records, three_d["records"] if three_d else None):
+        busy += [r for r in recs or [] if r.get("other_load_cores", 0) > LOAD_LIMIT]
     if classic:
         busy += [r for r in classic["runs"] if r.get("other_load_cores", 0) > LOAD_LIMIT]
     if busy:
@@ -214,6 +227,7 @@ def _how_to_run(w):
     w("- [How to run](#how-to-run)")
     w("- [Runs on this page](#runs-on-this-page)")
     w("- [Cost per particle and step](#cost-per-particle-and-step)")
+    w("  - [3D](#3d)")
     w("- [Targets](#targets)")
     w("- [Where the time goes](#where-the-time-goes)")
     w("- [One or two threads](#one-or-two-threads)")
@@ -221,19 +235,25 @@ def _how_to_run(w):
     w("- [Parallel runs (MPI)](#parallel-runs-mpi)")
     w("- [Method](#method)")
     w("- [Levers](#levers)")
+    w("  - [3D BoomerAMG settings](#3d-boomeramg-settings)")
     w("")
     w("## How to run")
     w("")
     w("```sh")
-    w("tools/bench            # everything (~30 min on a quiet 2-core machine): sizes 10k..640k (+1M if memory allows),")
-    w("                       # 1 vs 2 threads at 160k, the classic dam break with 1 and 2 threads; rewrites this page")
-    w("tools/bench --quick    # the two smallest sizes only, no classic run (a few minutes): tests the pipeline")
+    w("tools/bench            # everything (~35 min on a quiet 2-core machine): sizes 10k..640k (+1M if memory allows),")
+    w("                       # 1 vs 2 threads at 160k, the 3D dam break at 43k and 205k particles, the classic dam")
+    w("                       # break with 1 and 2 threads; rewrites this page")
+    w("tools/bench --quick    # the two smallest sizes and the 3D one at 43k only, no classic run (a few minutes):")
+    w("                       # tests the pipeline")
+    w("tools/bench --only-3d  # only the 3D part of the size sweep (~5 min); --no-3d leaves it out of the others")
     w("tools/bench --classic  # only the classic dam break (time to solution)")
     w("tools/bench --parallel # only the MPI runs: strong and weak scaling 1 -> 2 ranks at 640k particles, the classic")
     w("                       # dam break on 1 and 2 ranks (tools/benchmarks/parallel.py)")
     w("tools/bench --report   # only re-render this page and the plots from out/bench/*.json")
-    w("tools/bench --help     # options: --sizes, --warmup, --steps, --petsc '-ppe_...', --set key=value, --out,")
-    w("                       # --no-build, --no-doc")
+    w("tools/bench --help     # options: --sizes, --spacings-3d, --warmup, --steps, --petsc '-ppe_...', --set key=value,")
+    w("                       # --out, --no-build, --no-doc")
+    w("tools/bench_levers     # the speed levers of the 2D dam break, one run each (~15 min): section Levers")
+    w("tools/bench_levers --3d  # the BoomerAMG settings on the 3D dam break (~20 CPU min): its 3D subsection")
     w("```")
     w("")
     w("`tools/bench` builds `isph` and `bench_floor` (`cmake --build build --target isph bench_floor`), copies both")
@@ -251,7 +271,7 @@ def _machine_lines(w, m, b):
       + f"; {b['compiler']}; PETSc {b['petsc']}, hypre {b['hypre'] or '?'}.")
 
 
-def _runs_on_page(w, run, classic):
+def _runs_on_page(w, run, classic, three_d):
     w("## Runs on this page")
     w("")
     if run:
@@ -260,6 +280,10 @@ def _runs_on_page(w, run, classic):
           f"{run['loadavg_before'][0]:.2f} before, {run['loadavg_after'][0]:.2f} after.")
         w("")
         _machine_lines(w, run["machine"], run["build"])
+        w("")
+    if three_d:
+        w(f"**3D part of the size sweep** (`bench_3d.json`): `{three_d['command']}`, {three_d['started']} to "
+          f"{three_d['finished']}; machine and build in [3D](#3d).")
         w("")
     if classic:
         w(f"**Classic dam break** (`classic.json`): `{classic['command']}`, {classic['started']} to "
@@ -277,31 +301,38 @@ def _runs_on_page(w, run, classic):
         w("")
 
 
-def _cost(w, recs):
-    w("## Cost per particle and step")
-    w("")
-    w(f"2D dam break (`cases/dam_break.yaml` scaled by `particle_spacing`), {recs[0]['omp_threads']} OpenMP "
-      f"thread, one MPI process, {recs[0]['warmup_steps']} warm-up steps then {recs[0]['steps']} measured "
-      "steps at a fixed dt (see [Method](#method)). Times are wall-clock microseconds per particle and step, "
-      "N = fluid + wall particles.")
-    w("")
+def step_over_floor(r):
+    """The P1-style ratio: the full step per particle over the floor per unknown (None without a floor)."""
+    return r["seconds_per_particle_step"] / r["floor_seconds_per_unknown"] if r.get("floor_seconds_per_unknown") else None
+
+
+def ppe_unknowns(r):
+    """The PPE's unknowns the floor was given: the mean over run A's solves (older records: the last solve's)."""
+    return round(r.get("ppe_unknowns_mean", r["ppe_unknowns"]))
+
+
+def _stage_table(w, recs):
+    """Microseconds per particle-step of the full step and of every stage, one row per size."""
     w("| N | dx (mm) | fluid | full step | " + " | ".join(STAGES) + " | other load |")
     w("|" + "---|" * (5 + len(STAGES)))
     for r in recs:
         st = r["stage_seconds_per_particle_step"]
         mark = " †" if r.get("other_load_cores", 0) > LOAD_LIMIT else ""
         w(f"| {fmt_n(r['n_particles'])} | {r['particle_spacing'] * 1e3:.4g} | {fmt_n(r['n_fluid'])} | "
-          f"**{us(r['seconds_per_particle_step'])}** | " + " | ".join(us(st[s]) for s in STAGES) +
+          f"**{us(r['seconds_per_particle_step'])}** | " + " | ".join(us(st.get(s)) for s in STAGES) +
           f" | {r.get('other_load_cores', 0):.2f}{mark} |")
     w("")
+
+
+def _ppe_table(w, recs, stencil):
+    """Step, PPE, memory and floor of every size; `stencil` names the floor's Laplacian."""
     w("| N | s per step | PPE unknowns | PPE iterations (mean) | nnz per row | peak RSS (MiB) | "
-      "RSS per particle (B) | floor (us per unknown) | floor setup + solve (us) | floor iterations | "
+      f"RSS per particle (B) | floor, {stencil} (us per unknown) | floor setup + solve (us) | floor iterations | "
       "step / floor |")
     w("|" + "---|" * 11)
     for r in recs:
-        ratio = (r["seconds_per_particle_step"] / r["floor_seconds_per_unknown"]
-                 if r.get("floor_seconds_per_unknown") else None)
-        w(f"| {fmt_n(r['n_particles'])} | {r['seconds_per_step']:.3g} | {fmt_n(r['ppe_unknowns'])} | "
+        ratio = step_over_floor(r)
+        w(f"| {fmt_n(r['n_particles'])} | {r['seconds_per_step']:.3g} | {fmt_n(ppe_unknowns(r))} | "
           f"{r['ppe_iterations_mean']:.2f} | {r['ppe_nnz_per_row']:.1f} | {r['peak_rss_bytes'] / 2**20:.0f} | "
           f"{r['peak_rss_bytes'] / r['n_particles']:.0f} | {us(r.get('floor_seconds_per_unknown'))} | "
           f"{us(r.get('floor_setup_seconds_per_unknown'))} + {us(r.get('floor_solve_seconds_per_unknown'))} | "
@@ -312,10 +343,78 @@ def _cost(w, recs):
       + f"{max(abs(r['stage_sum_seconds_per_particle_step'] / r['seconds_per_particle_step'] - 1) for r in recs) * 100:.0f}"
       + " % of the full step here). *step / floor* is the full step per particle over the floor per unknown.")
     w("")
+
+
+def _cost(w, recs):
+    w("## Cost per particle and step")
+    w("")
+    w(f"2D dam break (`cases/dam_break.yaml` scaled by `particle_spacing`), {recs[0]['omp_threads']} OpenMP "
+      f"thread, one MPI process, {recs[0]['warmup_steps']} warm-up steps then {recs[0]['steps']} measured "
+      "steps at a fixed dt (see [Method](#method)). Times are wall-clock microseconds per particle and step, "
+      "N = fluid + wall particles.")
+    w("")
+    _stage_table(w, recs)
+    _ppe_table(w, recs, "5-point")
     w("![cost per particle-step against N](images/benchmarks/cost_per_particle_step.png)")
     w("")
     w("![PPE iterations and memory against N](images/benchmarks/iterations_memory.png)")
     w("")
+
+
+def _three_d(w, three_d, run, records):
+    """The 3D part of the size sweep (bench_3d.json): the 3D dam break against the 7-point floor, and beside the
+    2D sizes."""
+    w("### 3D")
+    w("")
+    if not three_d or not three_d.get("records"):
+        w("Not measured yet: `tools/bench --only-3d` (a full `tools/bench` includes it).")
+        w("")
+        return
+    recs = sorted(three_d["records"], key=lambda r: r["n_particles"])
+    first, last = recs[0], recs[-1]
+    w(f"`{first['case']}` (SPHERIC Test 2: a column 1.228 m x 1 m x 0.55 m released towards the obstacle) as the "
+      "case file has it, at particle_spacing " + " and ".join(f"{r['particle_spacing']:g} m" for r in recs) +
+      f", {first['omp_threads']} OpenMP thread, one MPI process, {first['warmup_steps']} warm-up steps then "
+      f"{first['steps']} measured steps at a fixed dt = cfl h / U with U = 2 sqrt(g 0.55 m) = "
+      f"{three_d['front_speed']:.2f} m/s, measured as the 2D sizes (see [Method](#method)). The floor is "
+      "`bench_floor -dim 3`: the 7-point Laplacian with as many unknowns as the PPE's mean over the warm-up "
+      "solves, with the 2D floor's solver (CG + BoomerAMG, hypre's defaults, zero initial guess).")
+    w("")
+    w(f"`{three_d['command']}`, {three_d['started']} to {three_d['finished']}, "
+      f"{three_d['elapsed_seconds'] / 60:.1f} min; load average {three_d['loadavg_before'][0]:.2f} before, "
+      f"{three_d['loadavg_after'][0]:.2f} after; "
+      + ("in the same invocation as the 2D size sweep above, so the 2D and 3D step / floor ratios were measured "
+         "under the same conditions." if run and run.get("invocation_started") == three_d["invocation_started"]
+         else "not in the same invocation as the 2D size sweep above (whose dates are in [Runs on this page]"
+              "(#runs-on-this-page)): compare the two ratios with that in mind."))
+    w("")
+    _machine_lines(w, three_d["machine"], three_d["build"])
+    w("")
+    _stage_table(w, recs)
+    _ppe_table(w, recs, "7-point")
+    w("Inside the `solve` stage, ms per step (as in [Where the time goes](#where-the-time-goes)):")
+    w("")
+    _solve_table(w, recs)
+    facts = []
+    if len(recs) >= 2:
+        growth = last["ppe_iterations_mean"] / first["ppe_iterations_mean"]
+        slope = (last["peak_rss_bytes"] - first["peak_rss_bytes"]) / (last["n_particles"] - first["n_particles"])
+        facts.append(f"PPE iterations {first['ppe_iterations_mean']:.2f} at {fmt_n(first['n_particles'])} and "
+                     f"{last['ppe_iterations_mean']:.2f} at {fmt_n(last['n_particles'])} particles "
+                     f"({growth:.2f} x for {last['n_particles'] / first['n_particles']:.1f} x the particles; the "
+                     f"floor's {first.get('floor_iterations')} and {last.get('floor_iterations')})")
+        facts.append(f"memory {last['peak_rss_bytes'] / last['n_particles']:.0f} B per particle at "
+                     f"{fmt_n(last['n_particles'])} particles and {slope:.0f} B per added particle between the "
+                     "two sizes (the fixed cost of PETSc, MPI and HDF5 removed)")
+    if records and step_over_floor(last):
+        near = min(records, key=lambda r: abs(r["n_particles"] - last["n_particles"]))
+        if step_over_floor(near):
+            facts.append(f"step / floor {step_over_floor(last):.1f} at {fmt_n(last['n_particles'])} particles in 3D "
+                         f"against {step_over_floor(near):.1f} at {fmt_n(near['n_particles'])} in 2D, with "
+                         f"{last['ppe_nnz_per_row']:.1f} against {near['ppe_nnz_per_row']:.1f} nonzeros per PPE row")
+    if facts:
+        w("Measured: " + "; ".join(facts) + ".")
+        w("")
 
 
 def _targets(w, recs, run, classic):
@@ -366,23 +465,9 @@ def _targets(w, recs, run, classic):
         w("")
 
 
-def _where_the_time_goes(w, recs, classic):
-    small, large = recs[0], recs[-1]
-
-    w("## Where the time goes")
-    w("")
-    shares = {s: large["stage_seconds_per_particle_step"][s] / large["stage_sum_seconds_per_particle_step"]
-              for s in STAGES}
-    order = sorted(STAGES, key=lambda s: -shares[s])
-    w(f"At {fmt_n(large['n_particles'])} particles the stages take, in order: " +
-      ", ".join(f"{s} {shares[s] * 100:.0f} %" for s in order) + ".")
-    w("")
-    w("Inside the `solve` stage (PETSc `-log_view` events of the measured steps, run B minus run A, in ms per")
-    w("step). `PCSetUp` (the copy of the matrix to hypre's format and the BoomerAMG setup) and `KSPSolve` (the CG")
-    w("iterations, of which `PCApply` is the V-cycles) are separate events; the rest of the stage is building the")
-    w("PETSc matrix from isph's CSR arrays (create, preallocate, insert, assemble) and copying the vectors.")
-    w("")
-    w("| N | solve stage | matrix build | PCSetUp (AMG setup) | KSPSolve (CG) | of which PCApply | "
+def _solve_table(w, recs):
+    """The PETSc events inside the solve stage, ms per step, one row per size."""
+    w("| N | solve stage | matrix build | PCSetUp (AMG setup) | KSPSolve (Krylov) | of which PCApply | "
       "AMG setup share of solve | floor: setup share |")
     w("|---|---|---|---|---|---|---|---|")
     for r in recs:
@@ -398,6 +483,25 @@ def _where_the_time_goes(w, recs, classic):
         w(f"| {fmt_n(r['n_particles'])} | {ms(solve)} | {ms(build)} | {ms(pcs)} | {ms(ksp)} | {ms(pca)} | "
           f"{'' if pcs is None else f'{pcs / solve * 100:.0f} %'} | {'' if fs is None else f'{fs * 100:.0f} %'} |")
     w("")
+
+
+def _where_the_time_goes(w, recs, classic):
+    small, large = recs[0], recs[-1]
+
+    w("## Where the time goes")
+    w("")
+    shares = {s: large["stage_seconds_per_particle_step"].get(s, 0.0) / large["stage_sum_seconds_per_particle_step"]
+              for s in STAGES}
+    order = sorted(STAGES, key=lambda s: -shares[s])
+    w(f"At {fmt_n(large['n_particles'])} particles the stages take, in order: " +
+      ", ".join(f"{s} {shares[s] * 100:.0f} %" for s in order if shares[s] > 0) + ".")
+    w("")
+    w("Inside the `solve` stage (PETSc `-log_view` events of the measured steps, run B minus run A, in ms per")
+    w("step). `PCSetUp` (the copy of the matrix to hypre's format and the BoomerAMG setup) and `KSPSolve` (the Krylov")
+    w("iterations, of which `PCApply` is the V-cycles) are separate events; the rest of the stage is building the")
+    w("PETSc matrix from isph's CSR arrays (create, preallocate, insert, assemble) and copying the vectors.")
+    w("")
+    _solve_table(w, recs)
     ev = large.get("petsc_events_seconds_per_step", {})
     if ev.get("PCSetUp") and ev.get("KSPSolve"):
         solve = large["stage_seconds_per_particle_step"]["solve"] * large["n_particles"]
@@ -438,7 +542,7 @@ def _threads(w, run):
         for r in (one, two):
             st = r["stage_seconds_per_particle_step"]
             w(f"| {r['omp_threads']} | **{us(r['seconds_per_particle_step'])}** | " +
-              " | ".join(us(st[s]) for s in STAGES) + f" | {r['other_load_cores']:.2f} |")
+              " | ".join(us(st.get(s)) for s in STAGES) + f" | {r['other_load_cores']:.2f} |")
         w("")
         w(f"Speed-up of the full step: {one['seconds_per_particle_step'] / two['seconds_per_particle_step']:.2f} x. "
           "The particle loops use OpenMP; the pressure solve (PETSc + hypre, one MPI process, hypre built "
@@ -616,6 +720,11 @@ def _method(w, records):
     w("not simply halved. The counts in the tables are `summary.json` `n_particles` (fluid + wall). The 1M size")
     w("runs only if 1.5 x isph's own estimate of 2500 bytes per particle fits in `MemAvailable`.")
     w("")
+    w("**3D sizes.** `cases/dam_break_3d.yaml` is not scaled: only its `particle_spacing` is set (0.04 m and 0.02 m,")
+    w("the spacings its header lists with their particle counts), and its time step follows the same rule with the")
+    w("3D column's height, U = 2 sqrt(g 0.55 m) = 4.65 m/s. Everything else (warm-up, subtraction, the floor, with")
+    w("`-dim 3`) is the same as for the 2D sizes, in the same `tools/bench` run unless `--no-3d` or `--only-3d`.")
+    w("")
     w("**A fixed number of steps.** The time step is fixed through `time.dt_max` at dt = cfl h / U with cfl = 0.25,")
     w("h = 1.3 dx and U = 2 sqrt(g H) = 3.43 m/s (Ritter's front speed for H = 0.3 m), the step the CFL limit gives")
     w("once the surge runs; it is below every other limit during the measured window, and a run to `time.end = k dt`")
@@ -636,7 +745,9 @@ def _method(w, records):
     w("  run, so the subtraction removes the warm-up steps and the initial neighbour search);")
     w("- `ppe_iterations_mean`: mean `log.csv` `ksp_iterations` over the measured steps;")
     w("- `ppe_nnz_per_row`: `total: nonzeros` / `rows` that `-ppe_ksp_view_mat ::ascii_info` prints for the last")
-    w("  solve of run A (only in run A, so that B is not disturbed); the PPE has one row per fluid particle;")
+    w("  solve of run A (only in run A, so that B is not disturbed); the PPE has one row per fluid particle and per")
+    w("  wet wall particle (a wall particle with a fluid neighbour), so the rows move with the water;")
+    w("  `ppe_unknowns_mean` is the mean number of rows over run A's solves;")
     w("- `peak_rss_bytes`: peak resident set of the run-B process (`ru_maxrss` from `wait4`, the number")
     w("  `/usr/bin/time -v` prints as *Maximum resident set size*). It includes the fixed cost of PETSc, MPI and")
     w("  HDF5 (tens of MiB), which dominates at small N; the *incremental* bytes per added particle in the memory")
@@ -644,14 +755,15 @@ def _method(w, records):
     w("- the PETSc events inside the solve stage (`PCSetUp`, `PCApply`, `MatMult`) from `-log_view`, B minus A.")
     w("")
     w("**The floor.** `build/tools/bench_floor -n N` (`tools/bench_floor.c`, built with the same PETSc) solves the")
-    w("5-point Laplacian on a sqrt(N) x sqrt(N) grid (Dirichlet boundary) with N = the PPE's number of unknowns")
-    w("(the fluid particles), random right-hand side, zero initial guess, KSPCG + PCHYPRE BoomerAMG with hypre's")
+    w("5-point Laplacian on rows of ceil(sqrt(N)) points (Dirichlet boundary; for the 3D sizes `-dim 3`, the")
+    w("7-point Laplacian on planes of ceil(cbrt(N))^2 points) with N = the PPE's mean number of unknowns over run")
+    w("A's solves, random right-hand side, zero initial guess, KSPCG + PCHYPRE BoomerAMG with hypre's")
     w("own defaults (Falgout coarsening, classical interpolation, symmetric-SOR/Jacobi smoothing, strong threshold")
     w("0.25: a good AMG for the 5-point stencil; isph's PPE uses HMIS, ext+i and P_max 4 instead, chosen in")
     w("[Levers](#levers)) and isph's `pressure_solver.rtol` = 1e-8. It times `KSPSetUp` (the AMG setup) and `KSPSolve` separately; the")
     w("floor per unknown is the median of (setup + solve) / N over at least 3 repeats and at least 2 s of solves")
     w("(the split into setup and solve shows their separate medians). isph's solve stage additionally copies its")
-    w("matrix into PETSc every step, and starts CG from the previous pressure instead of zero.")
+    w("matrix into PETSc every step, and starts its Krylov method (GMRES) from the previous pressure instead of zero.")
     w("")
     w("**Load.** For every run the script reads the machine's busy CPU time from `/proc/stat` before and after and")
     w("subtracts the run's own CPU time: *other load* is what other processes used, in cores, on average.")
@@ -660,18 +772,29 @@ def _method(w, records):
     w("")
 
 
+def _lever_set(w, work, name, command):
+    """One lever set's table from WORK/name, or the command that measures it."""
+    levers = load(os.path.join(work, name))
+    if levers:
+        render_levers(w, levers)
+    else:
+        w(f"Not measured yet: `{command}`.")
+        w("")
+
+
 def _levers(w, work, image_dir):
     w("## Levers")
     w("")
-    levers = load(os.path.join(work, "levers.json"))
-    for name in ("levers.json",):
+    for name in ("levers.json", "levers_3d.json"):
         if os.path.exists(os.path.join(work, name)):
             shutil.copy2(os.path.join(work, name), os.path.join(image_dir, name))
-    if not levers:
-        w("Not measured yet: `tools/bench_levers`.")
-        w("")
-    else:
-        render_levers(w, levers)
+    _lever_set(w, work, "levers.json", "tools/bench_levers")
+    w("### 3D BoomerAMG settings")
+    w("")
+    w("The same kind of study on the 3D dam break (`tools/benchmarks/levers_3d.py` says why 3D gets its own set):")
+    w("the strong threshold, aggressive coarsening, the coarsening and the interpolation of BoomerAMG.")
+    w("")
+    _lever_set(w, work, "levers_3d.json", "tools/bench_levers --3d")
 
 
 def render(work, root=ROOT):
@@ -679,23 +802,28 @@ def render(work, root=ROOT):
     docs/images/benchmarks/."""
     image_dir = os.path.join(root, "docs", "images", "benchmarks")
     os.makedirs(image_dir, exist_ok=True)
-    names = ("bench.json", "bench_run.json", "classic.json", "parallel.json")
+    names = ("bench.json", "bench_run.json", "bench_3d.json", "classic.json", "parallel.json")
     for name in names:
         if os.path.exists(os.path.join(work, name)):
             shutil.copy2(os.path.join(work, name), os.path.join(image_dir, name))
     # A section whose runs were not repeated in `work` keeps the copy committed with the page (e.g. after
     # `tools/bench --parallel` alone).
-    records, run, classic, par = (load(os.path.join(image_dir, name)) for name in names)
+    records, run, three_d, classic, par = (load(os.path.join(image_dir, name)) for name in names)
     if records:
         plot(records, image_dir)
     L = []
     w = L.append
-    _title(w, records, classic)
+    _title(w, records, classic, three_d)
     _how_to_run(w)
-    _runs_on_page(w, run, classic)
+    _runs_on_page(w, run, classic, three_d)
     if records:
         recs = sorted(records, key=lambda r: r["n_particles"])
         _cost(w, recs)
+    else:
+        w("## Cost per particle and step")
+        w("")
+    _three_d(w, three_d, run, records)
+    if records:
         _targets(w, recs, run, classic)
         _where_the_time_goes(w, recs, classic)
         _threads(w, run)

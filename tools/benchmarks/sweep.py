@@ -1,10 +1,14 @@
-"""tools/bench: cost benchmark of isph (2D dam break at growing N, the AMG floor, time to solution).
+"""tools/bench: cost benchmark of isph (2D and 3D dam break at growing N, the AMG floor, time to solution).
 
 Usage (from anywhere; paths are relative to the repository):
 
     tools/bench                  full run: dam break at ~10k, 40k, 160k, 640k (and 1M if memory allows) particles,
-                                 1 vs 2 OpenMP threads at 160k, the classic dam break to t = 1 s (1 and 2 threads)
-    tools/bench --quick          only the two smallest sizes and no classic run (a few minutes): tests the pipeline
+                                 1 vs 2 OpenMP threads at 160k, the 3D dam break at dx = 0.04 and 0.02 m (43k and
+                                 205k particles), the classic dam break to t = 1 s (1 and 2 threads)
+    tools/bench --quick          only the two smallest sizes, the 3D dam break at 0.04 m only, no classic run (a few
+                                 minutes): tests the pipeline
+    tools/bench --only-3d        only the 3D part of the size sweep (the 3D dam break at 0.04 and 0.02 m and its
+                                 floor); --no-3d leaves it out of the other modes
     tools/bench --classic        only the classic dam break (cases/dam_break_classic.yaml, 20k fluid particles, t = 1 s)
     tools/bench --report         only re-render docs/benchmarks.md and the plots from the JSON files of the last runs
     tools/bench --parallel       only the MPI runs (tools/benchmarks/parallel.py): strong and weak scaling 1 -> 2 ranks
@@ -13,6 +17,7 @@ Usage (from anywhere; paths are relative to the repository):
 Everything ends up in the work directory (default out/bench/):
     bench.json       the list of records, one per size (the format of docs/benchmarks.md, "bench.json")
     bench_run.json   how and where the size sweep ran (machine, versions, load, thread comparison, floor details)
+    bench_3d.json    the 3D part of the size sweep: how and where it ran, and its records (the bench.json format)
     classic.json     the time-to-solution run
     runs/...         the isph output directories and logs of every run
 and then docs/benchmarks.md, docs/images/benchmarks/*.png and a copy of the three JSON files in
@@ -25,12 +30,15 @@ Method, per size (see docs/benchmarks.md for the reasoning):
     B.stage_seconds - A.stage_seconds (summary.json), the per-step cost is the mean of B's log.csv step_seconds
     over the S measured steps, PPE iterations their mean ksp_iterations;
   * peak RSS is the run-B process's ru_maxrss (wait4); nnz per row from -ppe_ksp_view_mat ::ascii_info in run A;
-  * the floor is build/tools/bench_floor with the PPE's number of unknowns (CG + BoomerAMG, same rtol, zero guess).
+  * the floor is build/tools/bench_floor with the PPE's mean number of unknowns over run A's solves (CG +
+    BoomerAMG, same rtol, zero guess): the 5-point Laplacian for the 2D sizes, the 7-point one (-dim 3) for 3D.
+The 3D sizes are cases/dam_break_3d.yaml as it is (the SPHERIC dam break with the obstacle) at the spacings of
+--spacings-3d, with U = 2 sqrt(g 0.55 m) for its column; they run in the same invocation as the 2D sizes, so that
+the two step / floor ratios are measured under the same conditions.
 """
 import argparse
 import datetime
 import json
-import math
 import os
 import shutil
 import subprocess
@@ -40,7 +48,8 @@ import time
 from validation import isph_io
 
 from . import ROOT, STAGES, parallel, report
-from .dam_break import CASE, CFL, CLASSIC_CASE, FRONT_SPEED, H_OVER_DX, dam_break_counts, spacing_for
+from .dam_break import (CASE, CASE_3D, CLASSIC_CASE, FRONT_SPEED, FRONT_SPEED_3D, SPACINGS_3D, dam_break_counts,
+                        fixed_dt, spacing_for)
 from .machine import build_info, machine_info, meminfo, now, write_json
 from .measure import parse_log_view, parse_mat_info, run_measured
 
@@ -132,9 +141,10 @@ class Bench:
             sys.exit(f"tools/bench: {out}: expected {steps} steps, isph took {summary['steps']}")
         return m
 
-    def floor_run(self, n_unknowns, extra):
-        cmd = [self.floor, "-n", str(n_unknowns), "-repeat", str(self.args.floor_repeat), "-min_seconds", "2"] + extra
-        out = os.path.join(self.runs, f"floor_{n_unknowns}")
+    def floor_run(self, n_unknowns, extra, dim=2):
+        cmd = [self.floor, "-n", str(n_unknowns), "-dim", str(dim), "-repeat", str(self.args.floor_repeat),
+               "-min_seconds", "2"] + extra
+        out = os.path.join(self.runs, f"floor_{n_unknowns}" if dim == 2 else f"floor_{dim}d_{n_unknowns}")
         os.makedirs(out, exist_ok=True)
         m = run_measured(cmd, self.env(1), os.path.join(out, "stdout.txt"), os.path.join(out, "stderr.txt"))
         if m["returncode"] != 0:
@@ -148,28 +158,36 @@ class Bench:
 
     # -----------------------------------------------------------------------------------------------------------
     def measure_size(self, target, threads=1, extra_petsc=(), tag_suffix=""):
-        a = self.args
+        """The scaled 2D dam break at about `target` particles."""
         dx = spacing_for(target)
-        h = H_OVER_DX * dx
-        # Rounded down to a multiple of 2^-24 s: then k dt and isph's running sum of dt are exact in floating point,
-        # so a run to time.end = k dt takes exactly k steps of dt (no shortened step to land on time.end).
-        dt = math.floor(CFL * h / FRONT_SPEED * 2**24) / 2**24
+        dt = fixed_dt(dx, FRONT_SPEED)
         n_fluid, n_wall = dam_break_counts(dx)
-        tag = f"n{target}_t{threads}{tag_suffix}"
         log(f"size ~{target}: dx = {dx:.6g} m, {n_fluid} fluid + {n_wall} wall particles, dt = {dt:.4g} s, "
-            f"{threads} thread(s): warm-up run ({a.warmup} steps)")
-        run_a = self.isph_run(tag + "_warm", dx, dt, a.warmup, threads, list(extra_petsc), with_mat_info=True)
+            f"{threads} thread(s)")
+        return self.measure_case(f"n{target}_t{threads}{tag_suffix}", CASE, dx, dt, threads, extra_petsc, target)
+
+    def measure_case(self, tag, case, dx, dt, threads=1, extra_petsc=(), target=None):
+        """`case` at spacing dx and fixed step dt: warm-up run A, measured run B, and the record from both."""
+        a = self.args
+        log(f"  warm-up run ({a.warmup} steps)")
+        run_a = self.isph_run(tag + "_warm", dx, dt, a.warmup, threads, list(extra_petsc), with_mat_info=True,
+                              case=case)
         log(f"  measured run ({a.warmup} + {a.steps} steps)")
-        run_b = self.isph_run(tag + "_meas", dx, dt, a.warmup + a.steps, threads, list(extra_petsc))
-        rec = size_record(a, target, threads, extra_petsc, dx, dt, n_fluid, run_a, run_b)
+        run_b = self.isph_run(tag + "_meas", dx, dt, a.warmup + a.steps, threads, list(extra_petsc), case=case)
+        rec = size_record(a, target, threads, extra_petsc, dx, dt, run_a, run_b)
+        rec["case"] = os.path.relpath(case, ROOT)
         log(f"  {rec['seconds_per_step']:.3f} s/step, {rec['seconds_per_particle_step'] * 1e6:.2f} us/particle-step, "
             f"ksp {rec['ppe_iterations_mean']:.1f}, nnz/row {rec['ppe_nnz_per_row']:.1f}, "
             f"peak RSS {rec['peak_rss_bytes'] / 2**20:.0f} MiB, other load {run_b['other_load_cores']:.2f} cores")
         return rec
 
     def add_floor(self, rec, extra):
-        log(f"  floor: CG + BoomerAMG, 5-point Laplacian, {rec['ppe_unknowns']} unknowns")
-        fl = self.floor_run(rec["ppe_unknowns"], extra)
+        """The floor for the record's PPE: as many unknowns as its mean over run A's solves, the Laplacian of the
+        record's dimension (5-point in 2D, 7-point in 3D)."""
+        dim = rec["dimension"]
+        n = round(rec["ppe_unknowns_mean"])
+        log(f"  floor: CG + BoomerAMG, {2 * dim + 1}-point Laplacian, {n} unknowns")
+        fl = self.floor_run(n, extra, dim)
         rec["floor_seconds_per_unknown"] = fl["seconds_per_unknown"]
         rec["floor_iterations"] = fl["iterations"]
         rec["floor_setup_seconds_per_unknown"] = fl["setup_seconds_per_unknown"]
@@ -191,6 +209,7 @@ class Bench:
                     f"{mem_avail / 2**30:.1f} GiB available")
         records = []
         load_before = os.getloadavg()
+        started = now()
         t0 = time.monotonic()
         for target in sizes:
             rec = self.measure_size(target, 1, a.petsc)
@@ -204,10 +223,41 @@ class Bench:
                 one = self.measure_size(a.threads_size, 1, a.petsc)
             threads = {"target": a.threads_size, "n_particles": rec2["n_particles"], "one_thread": strip(one),
                        "two_threads": strip(rec2)}
-        run = {
+        run = self.run_info(started, t0, load_before, FRONT_SPEED)
+        run["threads"] = threads
+        write_json(os.path.join(self.work, "bench.json"), records)
+        write_json(os.path.join(self.work, "bench_run.json"), run)
+        log(f"wrote {os.path.join(self.work, 'bench.json')}")
+
+    def sweep_3d(self):
+        """The 3D part of the size sweep: cases/dam_break_3d.yaml at each of --spacings-3d, one thread, measured as
+        the 2D sizes (measure_case), each against the 7-point floor. Writes bench_3d.json: the run description
+        of bench_run.json with the records of bench.json under "records"."""
+        a = self.args
+        load_before = os.getloadavg()
+        started = now()
+        t0 = time.monotonic()
+        records = []
+        for dx in a.spacings_3d:
+            dt = fixed_dt(dx, FRONT_SPEED_3D)
+            log(f"3D dam break: dx = {dx:.6g} m, dt = {dt:.4g} s, 1 thread")
+            rec = self.measure_case(f"3d_dx{dx * 1e3:g}mm_t1", CASE_3D, dx, dt, 1, a.petsc)
+            self.add_floor(rec, a.floor_options)
+            records.append(rec)
+        run = self.run_info(started, t0, load_before, FRONT_SPEED_3D)
+        run["records"] = records
+        write_json(os.path.join(self.work, "bench_3d.json"), run)
+        log(f"wrote {os.path.join(self.work, 'bench_3d.json')}")
+
+    def run_info(self, started, t0, load_before, front_speed):
+        """How and where a part of the size sweep ran. `invocation_started` is the same for every part of one
+        tools/bench command, which is how the report knows that the 2D and 3D ratios were measured together."""
+        a = self.args
+        return {
             "kind": "quick" if a.quick else ("custom" if a.custom else "full"),
             "command": " ".join(["tools/bench"] + sys.argv[1:]),
-            "started": self.started,
+            "invocation_started": self.started,
+            "started": started,
             "finished": now(),
             "elapsed_seconds": time.monotonic() - t0,
             "loadavg_before": load_before,
@@ -217,14 +267,10 @@ class Bench:
             "petsc_options": a.petsc,
             "isph_set": a.isph_set,
             "floor_options": a.floor_options,
-            "front_speed": FRONT_SPEED,
+            "front_speed": front_speed,
             "machine": machine_info(),
             "build": build_info(self.isph),
-            "threads": threads,
         }
-        write_json(os.path.join(self.work, "bench.json"), records)
-        write_json(os.path.join(self.work, "bench_run.json"), run)
-        log(f"wrote {os.path.join(self.work, 'bench.json')}")
 
     # -----------------------------------------------------------------------------------------------------------
     def classic(self):
@@ -266,17 +312,21 @@ class Bench:
         write_json(os.path.join(self.work, "classic.json"), classic)
 
 
-def size_record(a, target, threads, extra_petsc, dx, dt, n_fluid, run_a, run_b):
+def size_record(a, target, threads, extra_petsc, dx, dt, run_a, run_b):
     """The bench.json record of one size (docs/benchmarks.md, "bench.json") from its warm-up run A and its
     measured run B: B's measured steps, and B minus A for the cumulative counters."""
     sa, sb = run_a["summary"], run_b["summary"]
-    n_particles = sb["n_particles"]["fluid"] + sb["n_particles"]["wall"]
+    n_fluid = sb["n_particles"]["fluid"]
+    n_particles = n_fluid + sb["n_particles"]["wall"]
     measured = run_b["log"][a.warmup:]
     step_seconds = [r["step_seconds"] for r in measured]
     total = sum(step_seconds)
     stages = {s: (sb["stage_seconds"].get(s, 0.0) - sa["stage_seconds"].get(s, 0.0)) / a.steps / n_particles
               for s in STAGES}
-    rows, nnz = run_a["mat_info"][-1] if run_a["mat_info"] else (n_fluid, 0)
+    # The PPE's rows are the fluid particles and the wet walls, so their number moves with the water: the floor
+    # gets their mean over run A's solves (-ppe_ksp_view_mat prints every solve's); nnz per row is the last solve's.
+    mat_info = run_a["mat_info"] or [(n_fluid, 0)]
+    rows, nnz = mat_info[-1]
     # PETSc events of the measured steps (B - A), per step
     events = {}
     for ev, (cnt_b, t_b) in run_b["log_view"].items():
@@ -293,18 +343,20 @@ def size_record(a, target, threads, extra_petsc, dx, dt, n_fluid, run_a, run_b):
         "floor_seconds_per_unknown": None,
         "floor_iterations": None,
         # extensions
+        "dimension": sb.get("dimension", 2),
         "target": target,
         "particle_spacing": dx,
-        "n_fluid": sb["n_particles"]["fluid"],
+        "n_fluid": n_fluid,
         "n_wall": sb["n_particles"]["wall"],
         "ppe_unknowns": rows,
+        "ppe_unknowns_mean": sum(r for r, _ in mat_info) / len(mat_info),
         "dt": dt,
         "warmup_steps": a.warmup,
         "omp_threads": threads,
         "petsc_options": list(extra_petsc),
         "seconds_per_step": total / a.steps,
         "seconds_per_step_median": sorted(step_seconds)[len(step_seconds) // 2],
-        "seconds_per_fluid_particle_step": total / a.steps / sb["n_particles"]["fluid"],
+        "seconds_per_fluid_particle_step": total / a.steps / n_fluid,
         "stage_sum_seconds_per_particle_step": sum(stages.values()),
         "ppe_iterations_max": max(int(r["ksp_iterations"]) for r in measured),
         "ppe_iterations_warmup": [int(r["ksp_iterations"]) for r in run_b["log"][:a.warmup]],
@@ -331,11 +383,17 @@ def parse_args():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
     mode = p.add_mutually_exclusive_group()
-    mode.add_argument("--quick", action="store_true", help="only the two smallest sizes, no classic run")
+    mode.add_argument("--quick", action="store_true",
+                      help="only the two smallest sizes, the 3D dam break at 0.04 m only, no classic run")
     mode.add_argument("--classic", action="store_true", help="only the classic dam break (time to solution)")
     mode.add_argument("--report", action="store_true", help="only regenerate docs/benchmarks.md and the plots")
     mode.add_argument("--parallel", action="store_true",
                       help="only the MPI runs: strong and weak scaling, the classic dam break on 2 ranks")
+    mode.add_argument("--only-3d", action="store_true",
+                      help="only the 3D part of the size sweep (the 3D dam break at --spacings-3d and its floor)")
+    p.add_argument("--no-3d", action="store_true", help="leave the 3D part out of the size sweep")
+    p.add_argument("--spacings-3d", default=None,
+                   help="particle spacings (m) of the 3D part, comma-separated (default 0.04,0.02; --quick: 0.04)")
     p.add_argument("--parallel-size", type=int, default=640_000, help="size of the strong-scaling runs (640000)")
     p.add_argument("--parallel-ranks", default="1,2", help="rank counts of the parallel runs (default 1,2)")
     p.add_argument("--no-parallel-classic", action="store_true", help="leave the classic run out of --parallel")
@@ -369,6 +427,10 @@ def parse_args():
     a.petsc = a.petsc.split()
     a.custom = a.custom or bool(a.petsc)
     a.floor_options = a.floor_options.split()
+    a.spacings_3d = ([float(x) for x in a.spacings_3d.split(",") if x] if a.spacings_3d else
+                     list(SPACINGS_3D[:1] if a.quick else SPACINGS_3D))
+    if a.only_3d and a.no_3d:
+        p.error("--only-3d and --no-3d exclude each other")
     if a.warmup < 1 or a.steps < 1:
         p.error("--warmup and --steps must be at least 1")
     return a
@@ -385,8 +447,11 @@ def main():
         elif a.parallel:
             parallel.run(bench)
         else:
-            bench.sweep()
-            if not (a.quick or a.custom or a.no_classic):
+            if not a.only_3d:
+                bench.sweep()
+            if not a.no_3d:
+                bench.sweep_3d()
+            if not (a.quick or a.custom or a.no_classic or a.only_3d):
                 bench.classic()
     if not a.no_doc:
         report.render(bench.work, ROOT)
