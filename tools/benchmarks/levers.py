@@ -4,7 +4,7 @@
   tools/bench_levers --only reuse1,coo    some of them (names as in LEVERS below)
   tools/bench_levers --report             only re-render docs/benchmarks.md (tools/bench_report.py)
   tools/bench_levers --3d                 the 3D lever set instead (levers_3d.py: the BoomerAMG settings on the 3D
-                                          dam break, about 20 CPU minutes); --3d --only, --3d --report likewise
+                                          dam break, about 15 CPU minutes); --3d --only, --3d --report likewise
 
 Each lever is one run of the main dam break (cases/dam_break.yaml, 10 368 particles) to t = 0.6 s, which takes
 in the collapse, the surge and the first impact on the right wall, with one OpenMP thread. A run is compared with
