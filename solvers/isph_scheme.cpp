@@ -208,8 +208,9 @@ void IsphScheme<Dim>::prepare_output(double t) {
   wall_motion(s_, t, motion_);
   isph::detect_free_surface(s_, case_.free_surface, surface_);
   extrapolate_wall_pressure(s_, motion_);
-  // A frame is a possible restart point: the next solve builds a fresh preconditioner, as a restart from this
-  // frame would (PressureSolver).
+  // A frame is a possible restart point: the next step numbers its PPE rows afresh (the wall rows kept so far
+  // depend on the steps before) and builds a fresh preconditioner, as a restart from this frame would.
+  ppe_.wall_row.clear();
   solver_.invalidate_preconditioner();
 }
 

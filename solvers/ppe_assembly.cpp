@@ -32,15 +32,45 @@ template <int Dim>
 void number_ppe_rows(const ParticleSystem<Dim>& s, PpeSystem& sys) {
   const auto& p = s.particles;
   const std::size_t n = s.n_owned();
+  const auto ni = static_cast<std::int64_t>(n);
+  std::vector<char> wet(n, 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < ni; ++i) wet[i] = is_wall(p.kind[i]) && has_fluid_neighbour(s, i);
+  // The wall rows of the last numbering stay while they are the same particles and hold every wet wall; decided
+  // over all processes, so that a new set anywhere renumbers everywhere and the solver sees it (`numbering`).
+  bool keep = sys.reorder_at_numbering == s.reorder_count() && sys.wall_row.size() == n;
+  if (keep)
+    for (std::size_t i = 0; i < n && keep; ++i) keep = !wet[i] || sys.wall_row[i];
+  keep = !s.comm.any(!keep);
+  if (keep) {
+    // Rows and their global numbers are those of the last call; only ghosts' rows need refreshing (below).
+    for (PetscInt r = 0; r < sys.n_local; ++r) sys.row_of[sys.particle[r]] = sys.row_start + r;
+    s.halo().update(sys.row_of, n);
+    return;
+  }
+  // A new set: the wet walls and their wall neighbours, a margin of one support into the wall within which the
+  // fluid can move for several steps before the set must change.
+  sys.wall_row.assign(n, 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < ni; ++i) {
+    if (!is_wall(p.kind[i])) continue;
+    bool near = wet[i];
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i) && !near; ++k) {
+      const std::int32_t j = s.neighbours().index[k];
+      near = j < ni && wet[j];
+    }
+    sys.wall_row[i] = near;
+  }
   sys.particle.clear();
   for (std::size_t i = 0; i < n; ++i)
     if (is_fluid(p.kind[i])) sys.particle.push_back(static_cast<std::int32_t>(i));
   for (std::size_t i = 0; i < n; ++i)
-    if (is_wall(p.kind[i]) && has_fluid_neighbour(s, i)) sys.particle.push_back(static_cast<std::int32_t>(i));
+    if (sys.wall_row[i]) sys.particle.push_back(static_cast<std::int32_t>(i));
   sys.n_local = static_cast<PetscInt>(sys.particle.size());
   sys.row_start = static_cast<PetscInt>(s.comm.exclusive_scan(sys.n_local));
   sys.n_global = static_cast<PetscInt>(s.comm.sum(static_cast<std::int64_t>(sys.n_local)));
-  sys.ordering = s.reorder_count();
+  sys.reorder_at_numbering = s.reorder_count();
+  ++sys.numbering;
   sys.row_of.assign(n, -1);
   for (PetscInt r = 0; r < sys.n_local; ++r) sys.row_of[sys.particle[r]] = sys.row_start + r;
   // A ghost's unknown is its source's row.
@@ -94,6 +124,9 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
       for (auto k = nb.begin(i); k < nb.end(i); ++k)
         if (is_fluid(p.kind[nb.index[k]])) weight += s.kernel.value((xi - p.position[nb.index[k]]).norm());
       diag = wall_scale;
+      // A wall row without fluid neighbours (kept in the set, docs above number_ppe_rows) is p = 0: its own
+      // Dirichlet value, which no fluid particle reads.
+      if (!(weight > 0.0)) anchored[r] = 1;
       for (auto k = nb.begin(i); k < nb.end(i); ++k) {
         const std::int32_t f = nb.index[k];
         if (!is_fluid(p.kind[f])) continue;

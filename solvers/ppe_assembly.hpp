@@ -58,9 +58,13 @@ struct PpeSystem {
   std::vector<PetscScalar> val;
   std::vector<PetscScalar> rhs;
   std::vector<std::int32_t> particle;  ///< owned particle of each local row (fluid first, then wet walls)
-  std::vector<PetscInt> row_of;        ///< global row of every particle (owned and ghost), -1 for dry walls
+  std::vector<PetscInt> row_of;        ///< global row of every particle (owned and ghost), -1 for walls without one
   std::int64_t n_pinned = 0;           ///< rows pinned because their connected set has no Dirichlet value
-  std::int64_t ordering = 0;           ///< changes whenever the particle behind a row may have changed (reorder)
+  /// Changes whenever the particle behind a row may have changed (a reorder, or a new set of wall rows); the
+  /// pressure solver rebuilds its preconditioner then.
+  std::int64_t numbering = 0;
+  std::int64_t reorder_at_numbering = -1;  ///< ParticleSystem::reorder_count() when the rows were last numbered
+  std::vector<char> wall_row;              ///< owned particles: 1 for a wall with a row
 };
 
 /// What the scheme supplies besides the particles.
@@ -74,7 +78,12 @@ struct PpeInput {
   double laplacian_scale = 1.0;             ///< 1/c, c the lattice factor of (1-8) (lattice_sums.hpp)
 };
 
-/// Number the rows (owned fluid particles, then owned wet walls) and fill `sys.row_of` for owned and ghosts.
+/// Number the rows (owned fluid particles, then owned walls near the fluid) and fill `sys.row_of` for owned and
+/// ghosts. The wall rows are the wet walls (a fluid neighbour) and their wall neighbours, kept from one call to the
+/// next while the particle order stays and they still hold every wet wall: the number of unknowns then stays the
+/// same from step to step, so the pressure solver can reuse its AMG hierarchy (a wall getting wet or dry would
+/// otherwise change the size, and force a new hierarchy, almost every step of a dam break). A wall row without a
+/// fluid neighbour is the identity with p = 0 (no fluid particle reads it).
 template <int Dim>
 void number_ppe_rows(const ParticleSystem<Dim>& s, PpeSystem& sys);
 

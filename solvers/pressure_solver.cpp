@@ -313,7 +313,7 @@ void PressureSolver::check_system(const PpeSystem& sys, const std::vector<PetscS
 }
 
 bool PressureSolver::needs_setup(const PpeSystem& sys) const {
-  if (!set_up_ || sys.ordering != ordering_at_setup_ || solves_since_setup_ >= reuse_steps_) return true;
+  if (!set_up_ || sys.numbering != numbering_at_setup_ || solves_since_setup_ >= reuse_steps_) return true;
   // 1.5 x + 2: a margin above the step-to-step scatter of the count (one or two iterations) that still catches a
   // hierarchy that has clearly gone stale.
   return 2 * last_iterations_ > 3 * iterations_after_setup_ + 4;
@@ -353,7 +353,7 @@ PpeSolveResult PressureSolver::solve(const PpeSystem& sys, std::vector<PetscScal
   ISPH_PETSC(KSPGetResidualNorm(ksp_, &result.residual));
   if (setup) {
     set_up_ = true;
-    ordering_at_setup_ = sys.ordering;
+    numbering_at_setup_ = sys.numbering;
     solves_since_setup_ = 0;
     iterations_after_setup_ = result.iterations;
   }

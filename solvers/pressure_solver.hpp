@@ -75,8 +75,8 @@ class PressureSolver {
   int reuse_steps_;       ///< pressure_solver.reuse_preconditioner
   bool use_coo_ = false;  ///< -ppe_assembly coo
   std::vector<PetscInt> coo_rows_, coo_cols_;
-  bool set_up_ = false;                  ///< a hierarchy exists for the current unknowns
-  std::int64_t ordering_at_setup_ = -1;  ///< PpeSystem::ordering when the hierarchy was built
+  bool set_up_ = false;                   ///< a hierarchy exists for the current unknowns
+  std::int64_t numbering_at_setup_ = -1;  ///< PpeSystem::numbering when the hierarchy was built
   int solves_since_setup_ = 0;
   PetscInt iterations_after_setup_ = 0, last_iterations_ = 0;
 };

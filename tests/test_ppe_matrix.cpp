@@ -127,19 +127,29 @@ void check_matrix_structure(const char* text) {
   INFO("dimension " << Dim);
 
   // Numbering: one row per owned fluid particle in particle order, then one per wall particle with a fluid
-  // neighbour (wet); none for the other walls.
+  // neighbour (wet) or with a wet wall neighbour (the margin that keeps the set from step to step); none for the
+  // other walls.
   const std::size_t n_fluid = p.count_kind(isph::Kind::fluid);
-  std::size_t n_wet = 0;
+  const auto wet = [&](std::size_t i) {
+    bool w = false;
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k)
+      w |= isph::is_fluid(p.kind[s.neighbours().index[k]]);
+    return isph::is_wall(p.kind[i]) && w;
+  };
+  std::size_t n_wet = 0, n_margin = 0, n_dry = 0;
   for (std::size_t i = 0; i < s.n_owned(); ++i) {
     if (!isph::is_wall(p.kind[i])) continue;
-    bool wet = false;
-    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k)
-      wet |= isph::is_fluid(p.kind[s.neighbours().index[k]]);
-    n_wet += wet;
-    CHECK((sys.row_of[i] >= 0) == wet);
+    bool near = wet(i);
+    n_wet += near;
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i) && !near; ++k) near = wet(s.neighbours().index[k]);
+    n_margin += near && !wet(i);
+    n_dry += !near;
+    CHECK((sys.row_of[i] >= 0) == near);
   }
   REQUIRE(n_wet > 0);
-  REQUIRE(sys.n_local == static_cast<PetscInt>(n_fluid + n_wet));
+  REQUIRE(n_margin > 0);
+  REQUIRE(n_dry > 0);  // the tank's outer wall layers far from the water
+  REQUIRE(sys.n_local == static_cast<PetscInt>(n_fluid + n_wet + n_margin));
   REQUIRE(sys.n_global == sys.n_local);  // one process
   REQUIRE(sys.row_start == 0);
   REQUIRE(sys.row_ptr.size() == sys.particle.size() + 1);
@@ -178,8 +188,13 @@ void check_matrix_structure(const char* text) {
     }
     if (isph::is_wall(p.kind[i])) {
       // Adami row k (p_w - sum_f a_wf p_f): diagonal k, the weights a_wf of its unknown fluid neighbours summing
-      // to at most 1 (to 1 exactly, up to rounding, where no fluid neighbour is on the surface).
+      // to at most 1 (to 1 exactly, up to rounding, where no fluid neighbour is on the surface). A margin wall
+      // (no fluid neighbour) has the row k p_w = 0.
       ++n_wall;
+      if (!wet(i)) {
+        CHECK(sys.row_ptr[r + 1] - sys.row_ptr[r] == 1);
+        CHECK(sys.rhs[r] == 0.0);
+      }
       bad_wall_row += std::abs(diagonal - wall_scale) > 1e-12 * wall_scale || off_diagonal > wall_scale * (1 + 1e-12);
       continue;
     }
@@ -215,12 +230,12 @@ void check_matrix_structure(const char* text) {
       bad_row_sum += std::abs(row_sum) > 1e-12 * diagonal;
     }
   }
-  std::printf("dimension %d: PPE with %d rows: %d surface, %d next to the surface, %d others, %d wet walls\n", Dim,
-              static_cast<int>(sys.n_local), n_surface, n_next_to_surface, n_plain, n_wall);
+  std::printf("dimension %d: PPE with %d rows: %d surface, %d next to the surface, %d others, %d walls (%d wet)\n", Dim,
+              static_cast<int>(sys.n_local), n_surface, n_next_to_surface, n_plain, n_wall, static_cast<int>(n_wet));
   CHECK(n_surface > 0);
   CHECK(n_next_to_surface > 0);
   CHECK(n_plain > n_surface);
-  CHECK(n_wall == static_cast<int>(n_wet));
+  CHECK(n_wall == static_cast<int>(n_wet + n_margin));
   CHECK(asymmetric == 0);
   CHECK(bad_sign == 0);
   CHECK(bad_row_sum == 0);
@@ -292,8 +307,14 @@ void check_hydrostatic_solution(const char* text) {
   const double p_bottom = s.rho0 * g * eta;
   double worst = 0.0;
   for (PetscInt r = 0; r < sys.n_local; ++r) {
-    const double y = p.position[sys.particle[r]][Dim - 1];
-    worst = std::max(worst, std::abs(pressure[r] - s.rho0 * g * (eta - y)));
+    const std::int32_t i = sys.particle[r];
+    const double y = p.position[i][Dim - 1];
+    bool wet = isph::is_fluid(p.kind[i]);
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k)
+      wet |= isph::is_fluid(p.kind[s.neighbours().index[k]]);
+    // A margin wall row (no fluid neighbour, number_ppe_rows) is p = 0 by construction, read by no fluid row.
+    const double expected = wet ? s.rho0 * g * (eta - y) : 0.0;
+    worst = std::max(worst, std::abs(pressure[r] - expected));
   }
   std::printf(
       "dimension %d: hydrostatic PPE solution, max |p - rho0 g (eta - y)| = %.3e Pa (%.1e of the bottom "
@@ -308,7 +329,40 @@ void check_hydrostatic_solution(const char* text) {
   CHECK(worst < 1e-8 * p_bottom);
 }
 
+template <int Dim>
+void check_numbering_kept(const char* text) {
+  // The rows stay numbered as they were while the particle order stays and the wall rows hold every wet wall: the
+  // pressure solver keeps its AMG hierarchy only while `numbering` stays (pressure_solver.cpp, needs_setup).
+  const auto s = make_tank<Dim>(text);
+  PpeSystem sys;
+  isph::number_ppe_rows(s, sys);
+  const auto first = sys.numbering;
+  const auto particle = sys.particle;
+  isph::number_ppe_rows(s, sys);
+  CHECK(sys.numbering == first);
+  CHECK(sys.particle == particle);
+  // A wet wall missing from the set (as when the fluid reaches a wall beyond the margin) renumbers, and the new
+  // set holds it again.
+  std::size_t wet_wall = s.n_owned();
+  for (std::size_t i = 0; i < s.n_owned() && wet_wall == s.n_owned(); ++i) {
+    if (!isph::is_wall(s.particles.kind[i])) continue;
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k)
+      if (isph::is_fluid(s.particles.kind[s.neighbours().index[k]])) wet_wall = i;
+  }
+  REQUIRE(wet_wall < s.n_owned());
+  sys.wall_row[wet_wall] = 0;
+  isph::number_ppe_rows(s, sys);
+  CHECK(sys.numbering == first + 1);
+  CHECK(sys.particle == particle);
+  CHECK(sys.row_of[wet_wall] >= 0);
+}
+
 }  // namespace
+
+TEST_CASE("PPE rows keep their numbers from step to step while the wall rows cover the wet walls", "[ppe]") {
+  check_numbering_kept<2>(tank_2d);
+  check_numbering_kept<3>(tank_3d);
+}
 
 TEST_CASE("PPE matrix of water in an open 2D tank: fluid and Adami wall rows, zero row sums, an M-matrix", "[ppe]") {
   check_matrix_structure<2>(tank_2d);

@@ -106,6 +106,9 @@ struct Case {
     double coefficient = 2.0;         ///< A in D = A h |u| dt
     double max_shift = 0.1;           ///< cap on a shift per step, in units of dx
     double tensile_correction = 0.2;  ///< R of Lind et al.'s tensile term (0 disables)
+    /// where u is carried to the shifted position by u += (dr . grad) u: "interior" (particles without wall
+    /// neighbours), "all" or "none"
+    std::string velocity_correction = "interior";
   } shifting;
 
   struct Wcsph {

@@ -232,6 +232,11 @@ void declare_keys(V& v, Case& c) {
            c.shifting.max_shift, Allowed::range(0.0, 0.5));
   v.number({"shifting", "tensile_correction", "R of Lind et al.'s tensile-instability term. 0 disables the term."},
            c.shifting.tensile_correction, Allowed::range(0.0, 1.0));
+  v.choice({"shifting", "velocity_correction",
+            "Which shifted particles carry their velocity to the new position by the Taylor step "
+            "u += (dr . grad) u: those without wall neighbours (`interior`), every one (`all`) or none (`none`). "
+            "Next to a wall the one-sided gradient puts its noise into the next pressure (docs/theory.md)."},
+           c.shifting.velocity_correction, {"interior", "all", "none"});
 
   v.integer({"neighbours", "reorder_interval",
              "Every this many steps (counting from step 0), the particles are sorted by cell for memory locality. 0 "

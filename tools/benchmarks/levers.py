@@ -57,6 +57,12 @@ LEVERS = [
     ("threshold05", ["-ppe_pc_hypre_boomeramg_strong_threshold", "0.5"],
      "Strong threshold 0.5 (0.25 is hypre's advice for 2D): more, denser coarse levels; more setup work, "
      "similar iterations; slower."),
+    ("smoother_fb", ["-ppe_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi",
+                     "-ppe_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi"],
+     "Forward hybrid Gauss-Seidel on the way down and backward on the way up instead of PETSc's symmetric "
+     "SOR/Jacobi on both (which PETSc picks so that CG gets a symmetric preconditioner; GMRES does not need one): "
+     "half the smoothing work per V-cycle, so PCApply about 35% cheaper per application, 10-20% more "
+     "iterations; the solve stage about 20% below default."),
     ("rtol1e-6", ["-ppe_ksp_rtol", "1e-6"],
      "rtol 1e-6: each solve needs about 2 fewer CG iterations (from the previous pressure, 7 iterations reach "
      "1e-8), so about 25% less in KSPSolve; kept only if every validation stays within its tolerance."),

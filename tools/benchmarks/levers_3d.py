@@ -56,6 +56,15 @@ LEVERS_3D = [
      "level: a much smaller first coarse level, one setup about half of default, but 50-100 % more iterations "
      "(multipass is a weak interpolation). In 2D this was a wash; in 3D, where the setup weighs more, 0-10 % "
      "below default in the solve per step."),
+    ("smoother_fb", [AMG + "relax_type_down", "SOR/Jacobi", AMG + "relax_type_up", "backward-SOR/Jacobi"],
+     "Forward hybrid Gauss-Seidel down, backward up instead of symmetric SOR/Jacobi both ways (GMRES needs no "
+     "symmetric preconditioner): half the smoothing work per V-cycle, 10-20 % more iterations; as in 2D, the "
+     "solve per step 15-25 % below default, less where the setup dominates."),
+    ("aggressive_fb", [AMG + "agg_nl", "1", AMG + "relax_type_down", "SOR/Jacobi", AMG + "relax_type_up",
+                       "backward-SOR/Jacobi"],
+     "Aggressive coarsening and the forward/backward smoother together: the two savings are in different places "
+     "(setup and coarse levels, smoothing on every level), so they roughly multiply: the solve per step about "
+     "0.45-0.5 x default."),
     ("aggressive_paths2", [AMG + "agg_nl", "1", AMG + "agg_num_paths", "2"],
      "Aggressive coarsening with two paths (a point counts as strongly connected only through two paths): less "
      "aggressive than one path, the setup between default and aggressive and fewer iterations than aggressive; "
