@@ -27,7 +27,7 @@ IsphScheme<Dim>::IsphScheme(const Case& c, ParticleSystem<Dim>& system, StageLog
               log.add("correct", "isphCorrect"),
               log.add("advance", "isphAdvance"),
               log.add("shift", "isphShift")},
-      solver_(system.comm.comm(), c.pressure_solver),
+      solver_(system.comm.comm(), c.pressure_solver, Dim),
       lattice_kernel_sum_(lattice_kernel_sum(system.kernel, system.dx)) {
   ppe_input_.laplacian_scale = 1.0 / lattice_laplacian_factor(system.kernel, system.dx);
 }

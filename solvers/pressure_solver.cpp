@@ -117,7 +117,7 @@ void check_tolerances(KSP ksp) {
 
 bool ppe_options_given() { return !ppe_options().empty(); }
 
-PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& options)
+PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& options, int dimension)
     : comm_(comm), reuse_steps_(options.reuse_preconditioner) {
   ISPH_PETSC(KSPCreate(comm_, &ksp_));
   // Every option is applied and the KSP set up on a small matrix now, while the run can still be refused without
@@ -126,7 +126,7 @@ PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& option
   {
     QuietPetscErrors quiet;
     try {
-      configure(options);
+      configure(options, dimension);
       set_up_on_small_system();
     } catch (const PetscFailure&) {
       error = quiet.message().empty() ? "unknown error" : quiet.message();
@@ -136,7 +136,7 @@ PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& option
   check_tolerances(ksp_);
 }
 
-void PressureSolver::configure(const Case::PressureSolver& options) {
+void PressureSolver::configure(const Case::PressureSolver& options, int dimension) {
   ISPH_PETSC(KSPSetOptionsPrefix(ksp_, "ppe_"));
   // The wall rows make the matrix non-symmetric (ppe_assembly.hpp): GMRES, preconditioned on the right so that
   // the residual it tests against rtol is the true residual ||b - A p||, whatever the preconditioner (and however
@@ -153,11 +153,25 @@ void PressureSolver::configure(const Case::PressureSolver& options) {
   // BoomerAMG defaults, chosen by measurement (docs/benchmarks.md, "Levers"): HMIS coarsening with ext+i
   // interpolation truncated to 4 entries per row. On the PPE's ~20-nonzero rows this has a lower operator
   // complexity than hypre's Falgout + classical default, so both the setup and every V-cycle are cheaper, with no
-  // more iterations. PCHYPRE takes these only from the options database; each is set only if the user did not
-  // give it, and withdrawn again below when the user chose another preconditioner.
-  const char* amg_defaults[][2] = {{"-ppe_pc_hypre_boomeramg_coarsen_type", "HMIS"},
-                                   {"-ppe_pc_hypre_boomeramg_interp_type", "ext+i"},
-                                   {"-ppe_pc_hypre_boomeramg_P_max", "4"}};
+  // more iterations. The smoother is hybrid Gauss-Seidel forward on the way down and backward on the way up
+  // (PETSc's PCHYPRE default is the symmetric sweep both ways, which CG needs and GMRES does not): half the
+  // smoothing work per V-cycle, 0.78 x the solve per step in 2D and 0.77 x in 3D. In 3D one level of aggressive
+  // coarsening on top: the 3D rows (about 60 nonzeros) make the first coarse levels dense, and with it the solve
+  // per step is 0.56 x the default's (0.65 x in 2D, not taken there, where its iterations grow by half). PCHYPRE
+  // takes these only from the options database; each is set only if the user did not give it, and withdrawn
+  // again below when the user chose another preconditioner.
+  std::vector<std::pair<const char*, const char*>> amg_defaults = {{"-ppe_pc_hypre_boomeramg_coarsen_type", "HMIS"},
+                                                                   {"-ppe_pc_hypre_boomeramg_interp_type", "ext+i"},
+                                                                   {"-ppe_pc_hypre_boomeramg_P_max", "4"}};
+  // A user who asks for CG needs a symmetric preconditioner: then PETSc's symmetric smoother stays.
+  char ksp_type[64] = "";
+  PetscBool ksp_given = PETSC_FALSE;
+  ISPH_PETSC(PetscOptionsGetString(nullptr, nullptr, "-ppe_ksp_type", ksp_type, sizeof ksp_type, &ksp_given));
+  if (!ksp_given || std::string(ksp_type) != KSPCG) {
+    amg_defaults.emplace_back("-ppe_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi");
+    amg_defaults.emplace_back("-ppe_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi");
+  }
+  if (dimension == 3) amg_defaults.emplace_back("-ppe_pc_hypre_boomeramg_agg_nl", "1");
   std::vector<std::string> injected;
   for (const auto& [name, value] : amg_defaults) {
     PetscBool given = PETSC_FALSE;

@@ -38,7 +38,8 @@ class PressureSolver {
   /// Applies the case's settings and then the -ppe_ options, and sets the KSP up once on a small system, so that
   /// every option PETSc rejects, and every tolerance outside the range of the case key it overrides
   /// (-ppe_ksp_rtol -1), is refused here with an InputError naming the option: before a run touches its output.
-  PressureSolver(MPI_Comm comm, const Case::PressureSolver& options);
+  /// `dimension` picks the BoomerAMG defaults measured for 2D or 3D PPEs (configure).
+  PressureSolver(MPI_Comm comm, const Case::PressureSolver& options, int dimension = 2);
   ~PressureSolver();
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;
@@ -54,7 +55,7 @@ class PressureSolver {
   std::string description() const;
 
  private:
-  void configure(const Case::PressureSolver& options);
+  void configure(const Case::PressureSolver& options, int dimension);
   void set_up_on_small_system();
   void build_matrix(const PpeSystem& sys);
   void build_matrix_coo(const PpeSystem& sys);

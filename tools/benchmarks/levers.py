@@ -63,6 +63,10 @@ LEVERS = [
      "SOR/Jacobi on both (which PETSc picks so that CG gets a symmetric preconditioner; GMRES does not need one): "
      "half the smoothing work per V-cycle, so PCApply about 35% cheaper per application, 10-20% more "
      "iterations; the solve stage about 20% below default."),
+    ("aggressive_fb", ["-ppe_pc_hypre_boomeramg_agg_nl", "1", "-ppe_pc_hypre_boomeramg_relax_type_down",
+                       "SOR/Jacobi", "-ppe_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi"],
+     "Aggressive coarsening with the forward/backward smoother (measured after smoother_fb, 0.78 x, and "
+     "aggressive, 0.84 x; in 3D the pair gave 0.56 x): the savings multiply roughly, about 0.65-0.7 x default."),
     ("rtol1e-6", ["-ppe_ksp_rtol", "1e-6"],
      "rtol 1e-6: each solve needs about 2 fewer CG iterations (from the previous pressure, 7 iterations reach "
      "1e-8), so about 25% less in KSPSolve; kept only if every validation stays within its tolerance."),
@@ -82,27 +86,34 @@ ACCURACY_LEVERS = {"rtol1e-6", "default", "falgout"}
 # What was decided from the measurements (docs/benchmarks.md renders these after the table). The measured noise of
 # the "solve per step" column is the difference between `coo` and `default`, which do the same solver work.
 DECISIONS = {
-    "default": "Taken: HMIS + ext+i + P_max 4 and reuse for up to 5 steps are the code defaults "
-               "(solvers/pressure_solver.cpp).",
-    "falgout": "Not taken: 1.2x the solve of HMIS, with more iterations, beyond the noise.",
-    "reuse1": "Not taken: rebuilding every step costs 1.6x the solve; reuse is the largest single saving.",
-    "reuse10": "Not taken: no different from 5 (reorders and the growth trigger cut most hierarchies earlier).",
-    "coo": "Not taken: the same work as rows (the difference is within the noise), and the option stays "
+    "default": "The reference of this measurement (build 96ef3c5, wall rows kept from step to step): 11.15 "
+               "iterations per solve, 359 setups in 1140 steps (a hierarchy lasts about 3 steps: reorders every 10 "
+               "steps, frames, the growth trigger). Taken from this study into the code defaults afterwards: the "
+               "forward/backward smoother (smoother_fb).",
+    "falgout": "Not taken: 1.11 x the solve per step of HMIS, more iterations (12.08).",
+    "reuse1": "Not taken: rebuilding every step costs 1.40 x the solve; reuse is the largest single saving.",
+    "reuse10": "Not taken: 0.99 x, within the noise (reorders, frames and the growth trigger end most hierarchies "
+               "before 5 solves).",
+    "coo": "Not taken: the same solver work as rows (1.03 x, the noise of this column), and the option stays "
            "available as -ppe_assembly coo.",
-    "pmis": "Not taken: within the noise of HMIS, with more iterations per solve.",
-    "aggressive": "Not taken: within the noise of the default per step, but twice the iterations, which scale "
-                  "worse with N.",
-    "threshold05": "Not taken: 1.3x the solve.",
-    "rtol1e-6": "Not taken, although the fast validations pass with it here: 0.88x is a small gain, and with the "
-                "earlier Falgout settings the same rtol failed hydrostatic_10s_narrow (max speed 1.46e-3 "
-                "sqrt(g H) against its 1e-3 limit), so the margin is too thin to make it the default.",
-    "noreorder": "Not taken: no gain at 10k particles (within the noise), where everything fits in cache; the "
-                 "reorder is what keeps neighbour loops streaming at large N.",
-    "cfl0.4": "Not taken: 0.83x the solve over the run, but the coarse dam break (the dam_break_isph_short check "
-              "at time.cfl=0.4) lets a fluid particle out of the tank at t = 0.54 s: "
-              "tests/integration/run_and_check.sh build/isph /usr/bin/python3 tests/integration/check_run.py "
-              "/tmp/cfl dam_break '1.61 0.02' cases/dam_break.yaml --set particle_spacing=0.02 "
-              "--set time.end=0.6 --set time.output_interval=0.02 --set time.cfl=0.4 fails.",
+    "pmis": "Not taken: 0.95 x, near the noise, with more iterations per solve (11.55).",
+    "aggressive": "Not taken on its own: 0.84 x, but 15.5 iterations per solve (+39 %), which grow with N.",
+    "threshold05": "Not taken: 1.18 x the solve.",
+    "smoother_fb": "Taken (solvers/pressure_solver.cpp): 0.78 x the solve per step, 11.87 iterations (+6 %); the "
+                   "prediction (about 0.8 x) held. Not used when the user asks for CG (-ppe_ksp_type cg), which "
+                   "needs a symmetric preconditioner.",
+    "aggressive_fb": "Not taken in 2D: 0.65 x (prediction 0.65-0.7 x), but 17.2 iterations per solve (+54 %) at "
+                     "10k particles, and aggressive coarsening's iterations grow with N; taken in 3D (levers_3d).",
+    "rtol1e-6": "Not taken: 0.85 x, and it changes the answer, not only the cost (with the earlier Falgout "
+                "settings the same rtol failed hydrostatic_10s_narrow: max speed 1.46e-3 sqrt(g H) against its "
+                "1e-3 limit).",
+    "noreorder": "Not taken: 0.93 x here, where 10k particles fit in cache; the reorder is what keeps neighbour "
+                 "loops streaming at large N.",
+    "cfl0.4": "Not taken: 0.83 x the solve over the run, but the coarse dam break at time.cfl=0.4 let a fluid "
+              "particle out of the tank at t = 0.54 s in an earlier build (tests/integration/run_and_check.sh "
+              "build/isph /usr/bin/python3 tests/integration/check_run.py /tmp/cfl dam_break '1.61 0.02' "
+              "cases/dam_break.yaml --set particle_spacing=0.02 --set time.end=0.6 --set time.output_interval=0.02 "
+              "--set time.cfl=0.4).",
 }
 
 CASE = "cases/dam_break.yaml"

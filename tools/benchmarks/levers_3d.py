@@ -89,42 +89,29 @@ LEVERS_3D = [
 ]
 
 # What the measurement showed (rendered after the table): measured facts, the solve per step against default beside
-# the noise of default_again. From the first measurement of the set, on a loaded machine (other load 1.3 cores):
-# the counts and the MatMult units stand, the CPU seconds are upper bounds with a spread of up to 18 %.
+# the noise of default_again. From the second measurement of the set (build 96ef3c5), with the 2D set running on
+# the other core: the counts and the MatMult units stand, the CPU seconds vary by about 10 % for the same work.
 DECISIONS_3D = {
-    "default": "Measured: 9.48 iterations per solve and 196 BoomerAMG setups in 198 steps. The hierarchy is rebuilt "
-               "at nearly every step because the number of unknowns (fluid and wet walls) changes from step to "
-               "step, and such a change forces a rebuild: in a run to t = 0.2 s with -ppe_ksp_view_mat "
-               "::ascii_info the number changed at 28 of 28 steps. One setup costs 190 MatMults, so PCSetUp is "
-               "58 % of the solve (30.1 s against 22.2 s in KSPSolve). The code default is not changed by this "
-               "study.",
-    "default_again": "Measured: the counts of default (198 steps, 9.48 iterations, 196 setups), the solve per step "
-                     "1.03 x and the CPU time 78.3 s against 73.4 s. The noise is therefore about 3 % in the "
-                     "solve-per-step column and up to 18 % in CPU time (reuse10 did the same solver work in 66.3 s).",
-    "threshold05": "Not taken: one setup is cheaper (146 MatMults, 0.77 x) and the iterations fewer (8.97, -5 %), but "
-                   "the V-cycles are dearer (KSPSolve 31.6 s against 22.2 s), so the solve per step is 1.07 x "
-                   "default. The prediction (10-20 % below default) was wrong.",
-    "threshold06": "Not taken: 1.05 x default (one setup 131 MatMults, 9.00 iterations, KSPSolve 35.4 s).",
-    "threshold07": "Not taken: 1.01 x default, within the noise (one setup 117 MatMults, 9.08 iterations, KSPSolve "
-                   "36.7 s). On its own the threshold gains nothing in 3D: what it saves in the setup it loses in "
-                   "the cycles.",
-    "aggressive": "The kind of lever that pays: 0.59 x default in the solve per step, one setup 64 MatMults (a third "
-                  "of default's), 11.57 iterations (+22 %), CPU 66.5 s. The prediction (0-10 % below default) "
-                  "underestimated the gain because the hierarchy is rebuilt at nearly every step.",
-    "aggressive_paths2": "0.56 x default, 10.74 iterations (+13 %), one setup 63 MatMults, CPU 66.0 s: fewer "
-                         "iterations than with one path for the same setup cost; within the noise of "
-                         "aggressive_threshold05.",
-    "aggressive_threshold05": "The lowest solve measured: 0.55 x default, one setup 57 MatMults, 11.02 iterations "
-                              "(+16 %). Its CPU time, 57.7 s, is also the lowest (0.74-0.79 x the two default "
-                              "runs), and the time loop took 82 s against 109 and 116 s. Within the noise of "
-                              "aggressive_paths2.",
-    "pmis": "Not taken: 0.92 x default (8.93 iterations, one setup 171 MatMults), a small gain far below that of "
-            "aggressive coarsening.",
-    "falgout": "Not taken: 1.32 x default. It needs the fewest iterations (8.39) but has the dearest setup (231 "
-               "MatMults) and the dearest cycles.",
-    "interp_ff1": "Not taken on its own: 0.90 x default (one setup 145 MatMults, 10.74 iterations). Not measured "
-                  "together with aggressive coarsening.",
-    "reuse10": "Not taken: the same 196 setups and 1878 iterations as default (a hierarchy never lasts 5 solves, "
-               "because the number of unknowns changes first), 0.99 x, within the noise. Its CPU time of 66.3 s, "
-               "against 73.4 and 78.3 s for the same work, shows the noise of the CPU column under load.",
+    "default": "The reference of this measurement (build 96ef3c5, 2026-12-16, quiet machine, the 2D levers running "
+               "on the other core): 12.02 iterations per solve, 53 setups in 147 steps. The first measurement "
+               "(before the wall rows were kept from step to step) rebuilt the hierarchy at 196 of 198 steps; "
+               "keeping them is the largest 3D saving. Taken into the code defaults afterwards: aggressive_fb.",
+    "default_again": "The counts of default (147 steps, 12.02 iterations, 53 setups), the solve per step 1.01 x: "
+                     "the noise of that column; CPU 45.5 s against 40.1 s.",
+    "threshold05": "Not taken: 1.19 x default (the setup cheaper, 137 MatMults, the cycles dearer). The prediction "
+                   "(10-20 % below default) was wrong.",
+    "threshold06": "Not taken: 1.22 x default.",
+    "threshold07": "Not taken: 1.16 x default. On its own the threshold gains nothing in 3D.",
+    "aggressive": "0.62 x default, one setup 69 MatMults (a third of default's), 13.73 iterations (+14 %).",
+    "smoother_fb": "0.77 x default, 12.22 iterations (+2 %); the prediction (15-25 % below) held. Taken in 2D and "
+                   "3D.",
+    "aggressive_fb": "Taken for 3D (solvers/pressure_solver.cpp, agg_nl 1 when the case is 3D): the lowest solve, "
+                     "0.56 x default (prediction 0.45-0.5 x), 16.41 iterations (+37 %), one setup 65 MatMults.",
+    "aggressive_paths2": "0.72 x default, 13.26 iterations: fewer iterations than one path but dearer cycles.",
+    "aggressive_threshold05": "0.73 x default, 13.29 iterations.",
+    "pmis": "Not taken: 0.88 x default (11.71 iterations), below aggressive coarsening's gain.",
+    "falgout": "Not taken: 1.48 x default; the fewest iterations (11.29), the dearest setup (228 MatMults).",
+    "interp_ff1": "Not taken on its own: 1.00 x default (13.77 iterations). Not measured with aggressive "
+                  "coarsening.",
+    "reuse10": "Not taken: 1.09 x, the same 53 setups (reorders and frames end the hierarchies first).",
 }
