@@ -57,7 +57,7 @@ struct PpeSystem {
   std::vector<PetscInt> col;
   std::vector<PetscScalar> val;
   std::vector<PetscScalar> rhs;
-  std::vector<std::int32_t> particle;  ///< owned particle of each local row (fluid first, then wet walls)
+  std::vector<std::int32_t> particle;  ///< owned particle of each local row (fluid first, then walls)
   std::vector<PetscInt> row_of;        ///< global row of every particle (owned and ghost), -1 for walls without one
   std::int64_t n_pinned = 0;           ///< rows pinned because their connected set has no Dirichlet value
   /// Changes whenever the particle behind a row may have changed (a reorder, or a new set of wall rows); the

@@ -47,31 +47,27 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
     largest = std::max(largest, std::min(length, cap) / s.dx);
   }
 
-  if (parameters.velocity_correction == "none") {
-    // Every particle keeps its velocity: shifting moves the sampling point, and the error u(r + dr) - u(r) is of
-    // the order of the shift times the velocity gradient (dr ~ 0.01-0.1 dx per step).
-    for (std::int64_t i = 0; i < n; ++i)
-      if (is_fluid(p.kind[i])) p.position[i] += shift[i];
-    return largest;
-  }
   // "interior": no Taylor step for a particle with wall neighbours. Its gradient has fluid neighbours on one side
   // only, and the corrected one-sided gradient of the velocity the projection has just made carries that
   // velocity's particle-scale noise into the next step's divergence: on the dam break at dx = 10 mm the Taylor
   // step everywhere made the wall probes' pressure about 1.2-1.4 x as noisy as without it next to walls, 1.7-1.9 x
   // as without it anywhere; without it anywhere the standing wave's period grew by 2% (docs/theory.md).
+  // "none": every particle keeps its velocity; the error u(r + dr) - u(r) is of the order of the shift times the
+  // velocity gradient (dr ~ 0.01-0.1 dx per step).
+  const bool taylor = parameters.velocity_correction != "none";
   const bool near_walls_too = parameters.velocity_correction == "all";
   // Pass 2: velocity gradients at the old positions (kernel-corrected, fluid neighbours), then move.
   std::vector<Vec<Dim>> u_new(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     u_new[i] = p.velocity[i];
-    if (!is_fluid(p.kind[i]) || shift[i].squaredNorm() == 0.0) continue;
+    if (!taylor || !is_fluid(p.kind[i]) || shift[i].squaredNorm() == 0.0) continue;
     Mat<Dim> grad_u = Mat<Dim>::Zero();  // grad_u(a, b) = d u_a / d x_b
     Mat<Dim> moment = Mat<Dim>::Zero();
-    bool next_to_wall = false;
-    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i) && !next_to_wall; ++k)
-      next_to_wall = is_wall(p.kind[s.neighbours().index[k]]);
-    if (next_to_wall && !near_walls_too) continue;
+    bool skip = false;
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i) && !near_walls_too && !skip; ++k)
+      skip = is_wall(p.kind[s.neighbours().index[k]]);
+    if (skip) continue;
     for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
       const std::int32_t j = s.neighbours().index[k];
       if (!is_fluid(p.kind[j])) continue;
