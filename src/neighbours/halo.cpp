@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/capacity.hpp"
 #include "core/sparse_exchange.hpp"
 
 namespace isph {
@@ -139,7 +140,7 @@ void Halo<Dim>::build(Particles<Dim>& p, const Decomposition<Dim>& d, const Owne
 template <int Dim>
 void Halo<Dim>::update_positions(std::vector<Vec<Dim>>& position, std::size_t n_owned) const {
   ISPH_VERIFY(position.size() >= n_owned, position.size() << " positions for " << n_owned << " owned particles");
-  position.resize(n_owned + source_.size());
+  resize_with_headroom(position, n_owned + source_.size());
   Vec<Dim>* ghost = position.data() + n_owned;
   for (std::size_t k = 0; k < self_index_.size(); ++k)
     ghost[self_start_ + k] = position[self_index_[k]] + self_shift_[k];

@@ -1,5 +1,7 @@
 #include "neighbours/neighbour_list.hpp"
 
+#include "core/capacity.hpp"
+
 namespace isph {
 
 template <int Dim>
@@ -19,7 +21,7 @@ void build_neighbour_list(const CellGrid<Dim>& grid, const std::vector<Vec<Dim>>
     list.offset[i + 1] = c;
   }
   for (std::int64_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
-  list.index.resize(list.offset[n]);
+  resize_with_headroom(list.index, list.offset[n]);
 
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {

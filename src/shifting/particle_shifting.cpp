@@ -49,9 +49,10 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
 
   // "interior": no Taylor step for a particle with wall neighbours. Its gradient has fluid neighbours on one side
   // only, and the corrected one-sided gradient of the velocity the projection has just made carries that
-  // velocity's particle-scale noise into the next step's divergence: on the dam break at dx = 10 mm the Taylor
-  // step everywhere made the wall probes' pressure about 1.2-1.4 x as noisy as without it next to walls, 1.7-1.9 x
-  // as without it anywhere; without it anywhere the standing wave's period grew by 2% (docs/theory.md).
+  // velocity's particle-scale noise into the next step's divergence: on the dam break at dx = 10 mm (means of four
+  // or five runs) the Taylor step everywhere made the wall probes' pressure 2.0-2.3 x as noisy at p1-p3 as without
+  // it next to walls. Without it anywhere the noise is 14-25% lower still, but the standing wave's odd mode grows
+  // two to three times faster (docs/theory.md).
   // "none": every particle keeps its velocity; the error u(r + dr) - u(r) is of the order of the shift times the
   // velocity gradient (dr ~ 0.01-0.1 dx per step).
   const bool taylor = parameters.velocity_correction != "none";
