@@ -3,7 +3,6 @@
 #include <numeric>
 
 #include "boundary/wall_boundary.hpp"
-#include "core/capacity.hpp"
 #include "operators/lattice_sums.hpp"
 #include "operators/sph_operators.hpp"
 #include "solvers/floating_sets.hpp"
@@ -105,8 +104,8 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
     sys.row_ptr[r + 1] = count;
   }
   for (PetscInt r = 0; r < n_rows; ++r) sys.row_ptr[r + 1] += sys.row_ptr[r];
-  resize_with_headroom(sys.col, sys.row_ptr[n_rows]);
-  resize_with_headroom(sys.val, sys.row_ptr[n_rows]);
+  sys.col.resize(sys.row_ptr[n_rows]);
+  sys.val.resize(sys.row_ptr[n_rows]);
   sys.rhs.resize(n_rows);
   // Rows that are Dirichlet rows or hold a Dirichlet neighbour: they fix the pressure level of their set.
   std::vector<char> anchored(n_rows, 0);

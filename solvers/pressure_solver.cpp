@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "case/case_keys.hpp"
-#include "core/capacity.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
 
@@ -270,7 +269,7 @@ void PressureSolver::build_matrix_coo(const PpeSystem& sys) {
   ISPH_PETSC(MatCreate(comm_, &a_));
   ISPH_PETSC(MatSetSizes(a_, sys.n_local, sys.n_local, sys.n_global, sys.n_global));
   ISPH_PETSC(MatSetType(a_, MATAIJ));
-  resize_with_headroom(coo_rows_, sys.col.size());
+  coo_rows_.resize(sys.col.size());
   for (PetscInt r = 0; r < sys.n_local; ++r)
     std::fill(coo_rows_.begin() + sys.row_ptr[r], coo_rows_.begin() + sys.row_ptr[r + 1], sys.row_start + r);
   coo_cols_.assign(sys.col.begin(), sys.col.end());  // PETSc may modify the index arrays it is given

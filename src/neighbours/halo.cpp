@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <limits>
 
-#include "core/capacity.hpp"
 #include "core/sparse_exchange.hpp"
 
 namespace isph {
@@ -140,7 +139,7 @@ void Halo<Dim>::build(Particles<Dim>& p, const Decomposition<Dim>& d, const Owne
 template <int Dim>
 void Halo<Dim>::update_positions(std::vector<Vec<Dim>>& position, std::size_t n_owned) const {
   ISPH_VERIFY(position.size() >= n_owned, position.size() << " positions for " << n_owned << " owned particles");
-  resize_with_headroom(position, n_owned + source_.size());
+  position.resize(n_owned + source_.size());
   Vec<Dim>* ghost = position.data() + n_owned;
   for (std::size_t k = 0; k < self_index_.size(); ++k)
     ghost[self_start_ + k] = position[self_index_[k]] + self_shift_[k];

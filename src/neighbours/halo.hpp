@@ -22,7 +22,6 @@
 #include <type_traits>
 #include <vector>
 
-#include "core/capacity.hpp"
 #include "core/communicator.hpp"
 #include "core/error.hpp"
 #include "core/vec.hpp"
@@ -46,7 +45,7 @@ class Halo {
     static_assert(std::is_trivially_destructible_v<T>, "ghost fields are copied as bytes");
     ISPH_VERIFY(field.size() >= n_owned,
                 "a field of " << field.size() << " entries for " << n_owned << " owned particles");
-    resize_with_headroom(field, n_owned + source_.size());
+    field.resize(n_owned + source_.size());
     T* ghost = field.data() + n_owned;
     for (std::size_t k = 0; k < self_index_.size(); ++k) ghost[self_start_ + k] = field[self_index_[k]];
     if (!has_peers()) return;

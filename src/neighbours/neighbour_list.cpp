@@ -1,7 +1,5 @@
 #include "neighbours/neighbour_list.hpp"
 
-#include "core/capacity.hpp"
-
 namespace isph {
 
 template <int Dim>
@@ -21,7 +19,7 @@ void build_neighbour_list(const CellGrid<Dim>& grid, const std::vector<Vec<Dim>>
     list.offset[i + 1] = c;
   }
   for (std::int64_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
-  resize_with_headroom(list.index, list.offset[n]);
+  list.index.resize(list.offset[n]);
 
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {

@@ -2,7 +2,6 @@
 
 #include <cassert>
 
-#include "core/capacity.hpp"
 #include "core/error.hpp"
 
 namespace isph {
@@ -46,7 +45,7 @@ void Particles<Dim>::add_ghost(std::size_t source, const Vec<Dim>& x) {
 
 template <int Dim>
 void Particles<Dim>::resize_ghosts(std::size_t n_ghost) {
-  for_each_field([n = n_owned_ + n_ghost](const char*, FrameRole, auto& field) { resize_with_headroom(field, n); });
+  for_each_field([n = n_owned_ + n_ghost](const char*, FrameRole, auto& field) { field.resize(n); });
 }
 
 template <int Dim>
