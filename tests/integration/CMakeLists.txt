@@ -161,8 +161,10 @@ isph_validation_test(standing_wave_3d_coarse standing_wave tests/integration/sta
 # the step sequence by several percent, so the check measures the step sequence, not the wave. Against second-order
 # theory: -0.72% with the earlier landing rule before frames, -2.61% with the present one (frames every 0.1 s),
 # +4.72% with frames every 0.5 s; a slice periodic across y instead of side walls gives +2.57% and +0.31% for the
-# same two frame intervals. In 2D at dx = 0.02 the same change moves the period by 0.4% (-1.90%, -1.49%). The
-# ISPH-core issue's second-order time step is the fix; enable the test with it.
+# same two frame intervals. In 2D at dx = 0.02 the same change moves the period by 0.4% (-1.90%, -1.49%). Measured
+# again with build 7848a76 (2026-12-16): +0.37% (frames every 0.1 s, as here), +3.28% (every 0.5 s: longer steps),
+# +0.65% (every 0.1 s, PPE rtol 1e-10). The ISPH-core issue's second-order time step is the fix; enable the test
+# with it.
 set_tests_properties(standing_wave_3d_coarse PROPERTIES DISABLED TRUE)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/waves.cmake)
