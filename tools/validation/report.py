@@ -333,7 +333,11 @@ def _introduction(runs, total_seconds, jobs, version, note=""):
          "its runs made by separate invocations (`--only`), their times in [Run times](#run-times).") +
         (" " + note if note else ""), "",
         "Fast versions of each case (coarse or short) are ctest tests with the label `validation` "
-        "(`tests/integration/CMakeLists.txt`, checked by `tests/integration/check_validation.py`).", ""]
+        "(`tests/integration/CMakeLists.txt`, checked by `tests/integration/check_validation.py`).", "",
+        "The 3D case, the SPHERIC Test 2 dam break against a box (`cases/dam_break_3d.yaml`), takes hours at its "
+        "resolution and is not run by `tools/validate`: its runs, probe peaks, gauge maxima and the two "
+        "resolutions are in [dam_break_3d.md](dam_break_3d.md); its coarse ctest `dam_break_3d_coarse` checks the "
+        "mechanics.", ""]
 
 
 def _summary(results):
