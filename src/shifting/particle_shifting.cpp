@@ -57,18 +57,20 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
   // velocity gradient (dr ~ 0.01-0.1 dx per step).
   const bool taylor = parameters.velocity_correction != "none";
   const bool near_walls_too = parameters.velocity_correction == "all";
+  const auto next_to_wall = [&](std::int64_t i) {
+    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k)
+      if (is_wall(p.kind[s.neighbours().index[k]])) return true;
+    return false;
+  };
   // Pass 2: velocity gradients at the old positions (kernel-corrected, fluid neighbours), then move.
   std::vector<Vec<Dim>> u_new(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     u_new[i] = p.velocity[i];
     if (!taylor || !is_fluid(p.kind[i]) || shift[i].squaredNorm() == 0.0) continue;
+    if (!near_walls_too && next_to_wall(i)) continue;
     Mat<Dim> grad_u = Mat<Dim>::Zero();  // grad_u(a, b) = d u_a / d x_b
     Mat<Dim> moment = Mat<Dim>::Zero();
-    bool skip = false;
-    for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i) && !near_walls_too && !skip; ++k)
-      skip = is_wall(p.kind[s.neighbours().index[k]]);
-    if (skip) continue;
     for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {
       const std::int32_t j = s.neighbours().index[k];
       if (!is_fluid(p.kind[j])) continue;
