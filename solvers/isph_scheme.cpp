@@ -20,13 +20,10 @@ IsphScheme<Dim>::IsphScheme(const Case& c, ParticleSystem<Dim>& system, StageLog
     : case_(c),
       s_(system),
       log_(log),
-      stages_{log.add("free_surface", "isphFreeSurface"),
-              log.add("predict", "isphPredict"),
-              log.add("assemble", "isphAssemblePPE"),
-              log.add("solve", "isphSolvePPE"),
-              log.add("correct", "isphCorrect"),
-              log.add("advance", "isphAdvance"),
-              log.add("shift", "isphShift")},
+      stages_{log.add("neighbours", "isphNeighbours"), log.add("free_surface", "isphFreeSurface"),
+              log.add("predict", "isphPredict"),       log.add("assemble", "isphAssemblePPE"),
+              log.add("solve", "isphSolvePPE"),        log.add("correct", "isphCorrect"),
+              log.add("advance", "isphAdvance"),       log.add("shift", "isphShift")},
       solver_(system.comm.comm(), c.pressure_solver, Dim),
       lattice_kernel_sum_(lattice_kernel_sum(system.kernel, system.dx)) {
   ppe_input_.laplacian_scale = 1.0 / lattice_laplacian_factor(system.kernel, system.dx);
@@ -40,8 +37,13 @@ double IsphScheme<Dim>::time_step() const {
 template <int Dim>
 StepReport IsphScheme<Dim>::step(double t, double dt, std::int64_t step_index) {
   StepReport report;
+  // Drift-kick-drift (Stormer-Verlet): every force of the step, the pressure's included, acts at the midpoint
+  // r^{n+1/2}, the neighbour list is rebuilt there, and the positions move half a step with u^n before and half a
+  // step with u^{n+1} after. Second order in dt, time-reversible and symplectic (docs/theory.md).
+  log_.time(stages_.advance, [&] { drift_to_midpoint(t, dt); });
+  log_.time(stages_.neighbours, [&] { s_.update_neighbours(step_index); });
   report.n_surface = log_.time(stages_.free_surface, [&] { return detect_free_surface(); });
-  log_.time(stages_.predict, [&] { predict(t, dt); });
+  log_.time(stages_.predict, [&] { predict(t + 0.5 * dt, dt); });
   log_.time(stages_.assemble, [&] { assemble_ppe(dt); });
   const PpeSolveResult solved = log_.time(stages_.solve, [&] { return solve_ppe(step_index); });
   log_.time(stages_.correct, [&] { correct(dt); });
@@ -51,6 +53,17 @@ StepReport IsphScheme<Dim>::step(double t, double dt, std::int64_t step_index) {
   report.ksp_iterations = solved.iterations;
   report.ksp_residual = solved.residual;
   return report;
+}
+
+template <int Dim>
+void IsphScheme<Dim>::drift_to_midpoint(double t, double dt) {
+  auto& p = s_.particles;
+  const auto n = static_cast<std::int64_t>(s_.n_owned());
+  WallMotion<Dim> midpoint;
+  wall_motion(s_, t + 0.5 * dt, midpoint, /*move=*/true);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    if (!is_wall(p.kind[i])) p.position[i] += 0.5 * dt * p.velocity[i];
 }
 
 template <int Dim>
@@ -182,22 +195,19 @@ std::int64_t IsphScheme<Dim>::advance(double t, double dt) {
   // Walls go exactly where their prescribed motion puts them at t + dt.
   WallMotion<Dim> next;
   wall_motion(s_, t + dt, next, /*move=*/true);
+  // The second half of the drift: with the first, r^{n+1} = r^n + dt (u^n + u^{n+1}) / 2 around forces evaluated
+  // at r^{n+1/2}. (The same average around forces at r^n amplifies every surface wave, docs/theory.md.)
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (is_wall(p.kind[i])) continue;
-    // Symplectic Euler: the pressure force was evaluated at r^n, so moving with u^{n+1} keeps the discrete energy
-    // of an oscillation bounded; the average (u^n + u^{n+1})/2 would amplify every surface wave by a factor
-    // 1 + (omega dt)^2 / 4 per step (docs/theory.md).
-    p.position[i] += dt * p.velocity[i];
-  }
+  for (std::int64_t i = 0; i < n; ++i)
+    if (!is_wall(p.kind[i])) p.position[i] += 0.5 * dt * p.velocity[i];
   n_wall_contacts_ = enforce_wall_contact(s_, next);
   return n_collisions;
 }
 
 template <int Dim>
 void IsphScheme<Dim>::shift(double dt) {
-  // The neighbour list is from r^n; particles moved at most C_u h since, so pairs that entered the support are at
-  // its edge where W and grad W are negligible.
+  // The neighbour list is from r^{n+1/2}; particles moved at most C_u h / 2 since, so pairs that entered the
+  // support are at its edge where W and grad W are negligible.
   shift_particles(s_, surface_.normal, dt, case_.shifting);
 }
 

@@ -1,14 +1,18 @@
 #pragma once
 // Projection ISPH (Cummins & Rudman 1999; book section 1.3.2), with positions frozen during the projection as in
-// Lind et al. (2012). One step from t^n to t^{n+1}, after the driver has updated the neighbours for r^n:
+// Lind et al. (2012), in a drift-kick-drift (Stormer-Verlet) step from t^n to t^{n+1}:
 //
+//   drift_to_midpoint()    r^{n+1/2} = r^n + (dt/2) u^n, walls at t + dt/2; then the neighbour list for r^{n+1/2}
 //   detect_free_surface()  div(r) test and umbrella scan, outward normals, kernel-gradient corrections
 //   predict()              u* = u^n + dt (nu lap(u^n) + g + f)                     book (1-2), Morris (1-7)
 //   assemble_ppe()         lap(p^{n+1}) = (rho/dt) div(u*), p = 0 on the surface    book (1-6), (1-8), (1-9)
-//   solve_ppe()            PETSc KSP (CG + BoomerAMG by default), options prefix ppe_
+//   solve_ppe()            PETSc KSP (GMRES + BoomerAMG by default), options prefix ppe_
 //   correct()              u^{n+1} = u* - (dt/rho) grad(p^{n+1})                    book (1-3)
-//   advance()              collisions, then r^{n+1} = r^n + dt u^{n+1}              (symplectic Euler)
+//   advance()              collisions, then r^{n+1} = r^{n+1/2} + (dt/2) u^{n+1}, walls at t + dt
 //   shift()                optional Fickian particle shifting, Lind et al. (2012)
+//
+// Everything between the drifts is evaluated at r^{n+1/2}, so the step is second order in dt and symmetric in
+// time (the position update is the average (u^n + u^{n+1})/2 of the second-order scheme).
 //
 // Each stage is a PETSc log event (core/stage_log.hpp). docs/theory.md gives every equation with its source.
 #include <memory>
@@ -38,14 +42,20 @@ class IsphScheme : public Scheme<Dim> {
 
   // The stages, in the order step() runs them; public so that tests can drive them one at a time
   // (tests/test_isph_stages.cpp).
+  /// r^{n+1/2} = r^n + (dt/2) u^n for the fluid; walls placed where their motion puts them at t + dt/2.
+  void drift_to_midpoint(double t, double dt);
   std::int64_t detect_free_surface();
+  /// u*; `t` is the time of the present positions (the midpoint in step()).
   void predict(double t, double dt);
   void assemble_ppe(double dt);
   /// Solve the PPE into the particles' pressure; throws RunError (naming the step) when it does not converge.
   PpeSolveResult solve_ppe(std::int64_t step_index);
   void correct(double dt);
-  /// Collisions, then the position update; returns the number of colliding pairs.
+  /// Collisions, then the second half of the drift from the midpoint (`t` is t^n); returns the number of
+  /// colliding pairs.
   std::int64_t advance(double t, double dt);
+  /// The ISPH step rebuilds its neighbours at the midpoint.
+  bool rebuilds_neighbours() const override { return true; }
   void shift(double dt);
 
   const PpeSystem& ppe() const { return ppe_; }
@@ -57,7 +67,7 @@ class IsphScheme : public Scheme<Dim> {
   void compute_ppe_sources(double dt);
 
   struct Stages {
-    StageLog::Stage free_surface, predict, assemble, solve, correct, advance, shift;
+    StageLog::Stage neighbours, free_surface, predict, assemble, solve, correct, advance, shift;
   };
 
   const Case& case_;

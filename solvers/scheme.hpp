@@ -3,6 +3,9 @@
 //
 //     update neighbours -> dt = scheme.time_step() -> scheme.step(dt) -> checks, probes, frames
 //
+// A scheme whose step evaluates its forces at other positions than r^n (ISPH's midpoint step) rebuilds the
+// neighbour list itself and says so (rebuilds_neighbours()); the driver then refreshes it only for outputs.
+//
 // and a scheme implements one step as a readable list of stages (see IsphScheme::step).
 #include <cstdint>
 #include <string>
@@ -25,8 +28,11 @@ class Scheme {
   virtual std::string name() const = 0;
   /// Largest stable time step for the current state.
   virtual double time_step() const = 0;
-  /// Advance the particles from t to t + dt; neighbours are up to date for the current positions.
+  /// Advance the particles from t to t + dt. Unless rebuilds_neighbours(), the neighbours are up to date for the
+  /// current positions.
   virtual StepReport step(double t, double dt, std::int64_t step_index) = 0;
+  /// Whether step() builds the neighbour lists it needs itself (and leaves them stale for the new positions).
+  virtual bool rebuilds_neighbours() const { return false; }
   /// Bring derived fields (wall pressure, free-surface flags) up to date for output at time t and the current
   /// positions.
   virtual void prepare_output(double t) = 0;

@@ -96,22 +96,32 @@ class Simulation {
     double dt = 0.0;
     StepReport last;
     log_.time(neighbours_stage_, [&] { system_.update_neighbours(state_.step); });
+    neighbours_current_ = true;
     try {
       while (true) {
-        log_.time(output_stage_, [&] { write_due_outputs(); });
+        if (output_due()) {
+          ensure_neighbours();
+          log_.time(output_stage_, [&] { write_due_outputs(); });
+        }
         if (reached(case_.time.end)) break;
         dt = step_towards(scheme_->time_step(), state_.time, std::min(state_.next_output, case_.time.end), case_.time,
                           state_.step + 1);
         const auto step_start = std::chrono::steady_clock::now();
         last = scheme_->step(state_.time, dt, state_.step + 1);
+        neighbours_current_ = false;
         state_.time += dt;
         ++state_.step;
         delete_outside(check_particles(system_, case_.domain.outside == "delete", state_.step, state_.time));
-        log_.time(neighbours_stage_, [&] { system_.update_neighbours(state_.step); });
+        // A scheme that needs the list at r^n gets it here (reordering on schedule), inside the step's wall time.
+        if (!scheme_->rebuilds_neighbours()) {
+          log_.time(neighbours_stage_, [&] { system_.update_neighbours(state_.step); });
+          neighbours_current_ = true;
+        }
         log_step(dt, last, seconds_since(step_start));
         progress.update(state_.time, state_.step, dt, last.ksp_iterations);
         if (system_.comm.any(interrupt_requested())) {
           progress.finish(state_.time, state_.step, dt, last.ksp_iterations);
+          ensure_neighbours();
           throw Interrupted(write_checkpoint());
         }
       }
@@ -138,6 +148,18 @@ class Simulation {
   /// Times closer than this to an output or end time count as reaching it (round-off of the summed dt).
   double eps() const { return 1e-9 * std::min(case_.time.output_interval, case_.time.end); }
   bool reached(double t) const { return state_.time >= t - eps(); }
+
+  bool output_due() const {
+    return reached(state_.next_output) || reached(state_.next_probe) || reached(case_.time.end);
+  }
+
+  /// Outputs read neighbour sums at the present positions (probes, wall pressure, surface flags). A scheme that
+  /// rebuilds its neighbours inside the step leaves them stale, and they are refreshed only when needed.
+  void ensure_neighbours() {
+    if (neighbours_current_) return;
+    log_.time(neighbours_stage_, [&] { system_.refresh_neighbours(); });
+    neighbours_current_ = true;
+  }
 
   /// The frame and the probe, gauge and force samples due at the present time.
   void write_due_outputs() {
@@ -300,6 +322,7 @@ class Simulation {
   double start_time_ = 0.0;
   std::string restart_from_;
   std::int64_t n_fluid_ = 0, n_wall_ = 0, n_deleted_ = 0;
+  bool neighbours_current_ = false;  ///< the neighbour lists are those of the present positions
   std::int64_t ksp_total_ = 0, ksp_max_ = 0;
 };
 

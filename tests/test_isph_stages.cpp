@@ -127,3 +127,51 @@ geometry:
   CHECK(p.position[b][1] == Approx(0.15));
   CHECK(p.velocity[b][0] == Approx(0.0).margin(1e-15));
 }
+
+TEST_CASE("the drift-kick-drift step is exact for free fall, whatever the sequence of step lengths",
+          "[isph][time_step]") {
+  // A 2 x 5 block with no walls: every particle is a surface particle, the pressure stays 0 and each particle falls
+  // freely. The midpoint step moves it by dt (u^n + u^{n+1}) / 2, exact for a constant acceleration: after any
+  // sequence of steps r = r0 + g t^2 / 2 to round-off. A first-order position update r += dt u^{n+1} (the earlier
+  // symplectic Euler) ends g sum(dt^2) / 2 = 1.86e-4 m low here (measured), 1e6 times the bound below.
+  const char* const block = R"(
+name: free_fall
+dimension: 2
+particle_spacing: 0.01
+time: {end: 1.0}
+domain: {min: [-1, -1], max: [1, 1]}
+shifting: {enabled: false}  # shifting moves a block's surface particles: not the integrator under test
+geometry:
+  - {type: fluid_box, min: [0, 0], max: [0.02, 0.05]}
+)";
+  const isph::Case c = isph::read_case_text(block, "free_fall.yaml");
+  isph::ParticleSystem<2> s(c, isph::build_scene<2>(c));
+  s.update_neighbours(0);
+  isph::StageLog log;
+  isph::IsphScheme<2> scheme(c, s, log);
+  auto& p = s.particles;
+  REQUIRE(s.n_owned() == 10);
+  // In free fall the pressure and its gradient vanish (the generator starts fluid hydrostatic, which a falling
+  // block is not); the surface particles' Dirichlet value, (dx/2) |grad p|, then stays 0.
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    p.pressure[i] = 0.0;
+    p.pressure_gradient[i].setZero();
+  }
+  std::map<std::int64_t, isph::Vec<2>> start;
+  for (std::size_t i = 0; i < s.n_owned(); ++i) start[p.id[i]] = p.position[i];
+
+  double t = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const double dt = (k % 3 == 0) ? 1.5e-3 : 0.5e-3;  // unequal steps: a half-step offset would not cancel
+    const isph::StepReport r = scheme.step(t, dt, k + 1);
+    REQUIRE(r.n_surface == 10);
+    t += dt;
+  }
+  const isph::Vec<2> g = s.gravity;
+  for (std::size_t i = 0; i < s.n_owned(); ++i) {
+    const isph::Vec<2> exact = start[p.id[i]] + 0.5 * t * t * g;
+    CHECK((p.position[i] - exact).norm() < 1e-10);
+    CHECK((p.velocity[i] - t * g).norm() < 1e-12);
+    CHECK(std::abs(p.pressure[i]) < 1e-9);
+  }
+}

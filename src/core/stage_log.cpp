@@ -7,6 +7,10 @@ namespace isph {
 StageLog::StageLog() { ISPH_PETSC(PetscClassIdRegister("isph", &class_id_)); }
 
 StageLog::Stage StageLog::add(const std::string& name, const std::string& event) {
+  // A stage timed from two places (the neighbour update: by the driver between steps, by ISPH inside its step)
+  // is registered by both and accumulates in one entry.
+  for (std::size_t s = 0; s < names_.size(); ++s)
+    if (names_[s] == name) return static_cast<Stage>(s);
   PetscLogEvent id = 0;
   ISPH_PETSC(PetscLogEventRegister(event.c_str(), class_id_, &id));
   names_.push_back(name);

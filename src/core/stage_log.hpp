@@ -25,7 +25,8 @@ class StageLog {
   StageLog();
 
   /// Register a stage. `name` is its key in summary.json's stage_seconds; `event` its PETSc log event name
-  /// (-log_view truncates long names, so keep them short: isphPredict).
+  /// (-log_view truncates long names, so keep them short: isphPredict). A name registered before returns the
+  /// same stage.
   Stage add(const std::string& name, const std::string& event);
 
   /// Run f() as stage s and return what it returns.

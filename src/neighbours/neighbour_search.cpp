@@ -72,7 +72,7 @@ template <int Dim>
 void NeighbourSearch<Dim>::update(Particles<Dim>& particles, std::int64_t step) {
   particles.remove_ghosts();
   wrap_periodic(particles);
-  bool reorder = reorder_interval_ > 0 && step % reorder_interval_ == 0;
+  bool reorder = reorder_interval_ > 0 && step >= 0 && step % reorder_interval_ == 0;
   owners_.build(decomposition_, particles);
   if (decomposition_.n_ranks() > 1 && (reorder || decomposition_.has_far_strays(particles, owners_))) {
     migrate(particles);

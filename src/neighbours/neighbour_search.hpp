@@ -53,7 +53,7 @@ class NeighbourSearch {
 
   /// Rebuild ghosts, the cell grid and the neighbour lists for the current positions; at steps that are a
   /// multiple of the reorder interval, first migrate (several ranks) and reorder the owned particles by cell.
-  /// Collective.
+  /// A negative step never reorders on schedule (a refresh between steps; strays still migrate). Collective.
   void update(Particles<Dim>& particles, std::int64_t step);
 
   const NeighbourList& list() const { return list_; }

@@ -24,6 +24,9 @@ class ParticleSystem {
   /// Rebuild ghosts, the cell grid and the neighbour lists for the current positions (NeighbourSearch::update).
   /// Collective.
   void update_neighbours(std::int64_t step) { search_.update(particles, step); }
+  /// The same for positions that moved since the last update within a step (ISPH's mid-step update came first):
+  /// no scheduled reorder, so the order of the particles changes at most once per step. Collective.
+  void refresh_neighbours() { search_.update(particles, -1); }
 
   /// `particles` holds the same complete set on every rank (after a restart read the frame): keep this rank's
   /// share. The constructor does this for the generated particles. Collective.

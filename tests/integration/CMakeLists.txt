@@ -163,8 +163,10 @@ isph_validation_test(standing_wave_3d_coarse standing_wave tests/integration/sta
 # +4.72% with frames every 0.5 s; a slice periodic across y instead of side walls gives +2.57% and +0.31% for the
 # same two frame intervals. In 2D at dx = 0.02 the same change moves the period by 0.4% (-1.90%, -1.49%). Measured
 # again with build 7848a76 (2026-12-16): +0.37% (frames every 0.1 s, as here), +3.28% (every 0.5 s: longer steps),
-# +0.65% (every 0.1 s, PPE rtol 1e-10). The ISPH-core issue's second-order time step is the fix; enable the test
-# with it.
+# +0.65% (every 0.1 s, PPE rtol 1e-10). With the drift-kick-drift step (second order, 2026-12-16): +2.11%, +1.23%,
+# +2.13% for the same three runs: the spread between frame intervals fell from 2.9% to 0.9%, but the period at this
+# setting now fails the check, so the step sequence was not the only cause. Four steps per 0.07 s of wave (dt about
+# 0.017 s, 25 particles per depth) resolve the time well; the next suspect is the resolution across the 6 dx slice.
 set_tests_properties(standing_wave_3d_coarse PROPERTIES DISABLED TRUE)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/waves.cmake)
