@@ -468,3 +468,32 @@ TEST_CASE("wall_box normals: a face buried in another wall block is left out", "
   CHECK(n_front_floor == 8);
   CHECK(n_top_edge == 8);
 }
+
+TEST_CASE("surface_wave.progressive starts the fluid with the Airy velocities of the wave", "[case][scene]") {
+  // Depth d = 0.5, wavelength 2 (k = pi): omega^2 = g k tanh(k d). Every fluid particle carries
+  // u = a omega cosh(k z) / sinh(k d) cos(k x), w = a omega sinh(k z) / sinh(k d) sin(k x) (z above the bed): the
+  // potential flow of the wave eta = a cos(k x) travelling towards +x (Dean & Dalrymple 1991, ch. 3), exact to
+  // round-off.
+  const std::string text =
+      "name: t\ndimension: 2\nparticle_spacing: 0.02\ntime: {end: 1.0}\nperiodic: [true, false]\n"
+      "domain: {min: [0, -0.1], max: [2, 1]}\ngeometry:\n"
+      "  - {type: wall_box, min: [0, -0.06], max: [2, 0]}\n"
+      "  - {type: fluid_box, min: [0, 0], max: [2, 0.5], surface_wave: {amplitude: 0.02, wavelength: 2.0, "
+      "progressive: true}}\n";
+  const isph::Case c = isph::read_case_text(text, "test.yaml");
+  const auto scene = isph::build_scene<2>(c);
+  const auto& p = scene.particles;
+  const double k = M_PI, d = 0.5, a = 0.02, omega = std::sqrt(9.81 * k * std::tanh(k * d));
+  int checked = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!isph::is_fluid(p.kind[i])) continue;
+    const double x = p.position[i][0], z = p.position[i][1];
+    CHECK(p.velocity[i][0] == Approx(a * omega * std::cosh(k * z) / std::sinh(k * d) * std::cos(k * x)).margin(1e-14));
+    CHECK(p.velocity[i][1] == Approx(a * omega * std::sinh(k * z) / std::sinh(k * d) * std::sin(k * x)).margin(1e-14));
+    ++checked;
+  }
+  CHECK(checked > 2000);
+  // With a velocity of its own the wave's velocity would be ambiguous: refused, naming the key.
+  const std::string both = text.substr(0, text.size() - 3) + "}, velocity: [1, 0]}\n";
+  CHECK_THROWS_WITH(isph::read_case_text(both, "test.yaml"), Contains("progressive"));
+}

@@ -20,6 +20,8 @@ struct GeometryBlock {
   /// fluid_box: optional sinusoidal free surface, top at max[up] + amplitude cos(2 pi x / wavelength + phase)
   bool has_surface_wave = false;
   double wave_amplitude = 0.0, wave_length = 1.0, wave_phase = 0.0;
+  /// ... and the particles carry the linear-theory velocity of that wave travelling towards +x (else at rest)
+  bool wave_progressive = false;
   int layers = 0;                     ///< tank: wall thickness in particle layers (0: enough for full support)
   bool open_top = false;              ///< tank: no wall on the top face (the +y face in 2D, +z in 3D)
   std::string group;                  ///< wall blocks: name of the wall group (forces, motion)

@@ -152,6 +152,9 @@ void read_geometry(YamlMapReader& root, Case& c) {
         g.wave_length = w.require_double("wavelength");
         require_positive(w, "wavelength", g.wave_length);
         g.wave_phase = w.get_double("phase", 0.0);
+        g.wave_progressive = w.get_bool("progressive", false);
+        if (g.wave_progressive && g.velocity != std::vector<double>(c.dimension, 0.0))
+          w.fail("progressive", "sets the particles' velocity: give no 'velocity' with it");
         if (std::abs(g.wave_amplitude) >= g.max[c.dimension - 1] - g.min[c.dimension - 1])
           w.fail("amplitude", "must be smaller than the box's depth");
         w.finish();

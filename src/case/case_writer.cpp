@@ -96,6 +96,7 @@ std::string case_to_yaml(const Case& c) {
         e << YAML::Key << "amplitude" << YAML::Value << g.wave_amplitude;
         e << YAML::Key << "wavelength" << YAML::Value << g.wave_length;
         e << YAML::Key << "phase" << YAML::Value << g.wave_phase;
+        e << YAML::Key << "progressive" << YAML::Value << g.wave_progressive;
         e << YAML::EndMap;
       }
     } else {

@@ -17,6 +17,23 @@ namespace isph {
 
 namespace {
 
+/// Linear (Airy) theory of the wave eta = a cos(k x + phase) travelling towards +x over a flat bed at the box's
+/// bottom, depth d from the bed to the box top: omega^2 = g k tanh(k d) and, at t = 0,
+///   u = a omega cosh(k z') / sinh(k d) cos(k x + phase),  w = a omega sinh(k z') / sinh(k d) sin(k x + phase),
+/// z' the height above the bed (e.g. Dean & Dalrymple 1991, ch. 3). Particles above the still level (crests) get
+/// the same expressions continued upwards.
+template <int Dim>
+Vec<Dim> progressive_wave_velocity(const GeometryBlock& g, double gravity, const Vec<Dim>& x) {
+  const int up = Dim - 1;
+  const double k = 2.0 * M_PI / g.wave_length, depth = g.max[up] - g.min[up], z = x[up] - g.min[up];
+  const double omega = std::sqrt(gravity * k * std::tanh(k * depth));
+  const double theta = k * x[0] + g.wave_phase, scale = g.wave_amplitude * omega / std::sinh(k * depth);
+  Vec<Dim> u = Vec<Dim>::Zero();
+  u[0] = scale * std::cosh(k * z) * std::cos(theta);
+  u[up] = scale * std::sinh(k * z) * std::sin(theta);
+  return u;
+}
+
 /// Cell-centre coordinates of a lattice of spacing dx filling [lo, hi) from lo.
 std::vector<double> lattice_1d(double lo, double hi, double dx) {
   // The small tolerance keeps a box whose extent is an exact multiple of dx (up to rounding) fully filled.
@@ -442,7 +459,7 @@ Scene<Dim> build_scene(const Case& c) {
         if (x[Dim - 1] > g.max[Dim - 1] + eta) return;
       }
       p.add(x, Kind::fluid, -1, mass, rho, next_id++);
-      p.velocity.back() = u0;
+      p.velocity.back() = g.wave_progressive ? progressive_wave_velocity<Dim>(g, gravity.norm(), x) : u0;
       p.pressure_gradient.back() = rho * gravity;  // hydrostatic until a scheme computes it
       block_of_particle.push_back(static_cast<int>(b));
     });
