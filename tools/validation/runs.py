@@ -36,7 +36,7 @@ class Run:
 
 
 # The water-wave cases (tools/validation/waves.py), each run as its case file is.
-WAVE_RUNS = ("wavemaker", "solitary_slope", "sloshing", "sloshing_violent", "bore")
+WAVE_RUNS = ("wavemaker", "progressive_wave", "solitary_slope", "sloshing", "sloshing_violent", "bore")
 GROUPS = ("channel", "standing_wave", "hydrostatic", "waves", "impact")
 
 # The dam-break first impact (tools/validation/targets.py): the case to t = 0.6 s (the front reaches the wall at

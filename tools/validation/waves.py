@@ -1,5 +1,5 @@
-"""The water-wave cases (cases/wavemaker.yaml, solitary_slope.yaml, sloshing.yaml, sloshing_violent.yaml,
-bore.yaml): their references, the measures taken from the run outputs, the plots and the sections of
+"""The water-wave cases (cases/wavemaker.yaml, progressive_wave.yaml, solitary_slope.yaml, sloshing.yaml,
+sloshing_violent.yaml, bore.yaml): their references, the measures taken from the run outputs, the plots and the sections of
 docs/validation.md. The fast ctest checks (tests/integration/check_waves.py) use the same measures."""
 import os
 
@@ -219,6 +219,45 @@ def analyse_wavemaker(directory, w=WAVEMAKER):
 # Solitary wave
 
 
+PROGRESSIVE = {"wavelength": 2.0, "depth": 0.5, "amplitude": 0.025,
+               "gauges": ("e0", "e1", "e2", "e3", "e4", "e5", "e6", "e7")}   # cases/progressive_wave.yaml
+PROGRESSIVE_H_TARGET = 0.03   # the wavemaker's target (the ISPH-core issue: H within 3%), over ten periods
+
+
+def analyse_progressive(directory, p=PROGRESSIVE):
+    """The wave of the periodic flume. The gauges stand an eighth of a wavelength apart, so their discrete Fourier
+    coefficient c(t) = (2/8) sum_j eta_j exp(-i k x_j) is exactly the wave's complex amplitude at k (harmonics up
+    to the 6th do not alias onto it): eta = Re(c exp(i k x)) with c = A_R exp(-i omega t) + conj(A_L) exp(i omega t),
+    A_R the wave travelling towards +x and A_L any part travelling back (the lattice-carved initial surface is not
+    exactly the Airy wave the velocities belong to). omega comes from the phase of c (least squares over the run),
+    and the moving averages of c exp(+-i omega t) over one period give |A_R|(t) and |A_L|(t). The decay rate is the
+    least-squares slope of -ln|A_R| over the run; the height change compares the last period with the first."""
+    g = isph_io.gauges(directory)
+    t = np.asarray(g["time"])
+    k = 2 * np.pi / p["wavelength"]
+    x = np.arange(len(p["gauges"])) * p["wavelength"] / len(p["gauges"])
+    eta = np.array([g[n] for n in p["gauges"]]) - p["depth"]
+    c = (2.0 / len(x)) * np.sum(eta * np.exp(-1j * k * x)[:, None], axis=0)
+    dt = 0.005
+    tu = np.arange(0.0, t[-1], dt)
+    cu = np.interp(tu, t, c.real) + 1j * np.interp(tu, t, c.imag)
+    omega = -np.polyfit(tu, np.unwrap(np.angle(cu)), 1)[0]
+    omega_linear = np.sqrt(G * k * np.tanh(k * p["depth"]))
+    n = int(round(2 * np.pi / omega / dt))
+    right = np.abs(np.convolve(cu * np.exp(1j * omega * tu), np.ones(n) / n, mode="valid"))
+    left = np.abs(np.convolve(cu * np.exp(-1j * omega * tu), np.ones(n) / n, mode="valid"))
+    tm = tu[n // 2: n // 2 + len(right)]
+    gamma = -np.polyfit(tm, np.log(right), 1)[0]
+    change = float(right[-1] / right[0] - 1.0)
+    return {"time": tm, "right": right, "left": left, "omega": float(omega), "omega_linear": float(omega_linear),
+            "omega_error": float(omega / omega_linear - 1.0), "gamma": float(gamma),
+            "gamma_viscous": 2.0 * isph_io.config_number(directory, "fluid.viscosity", 1e-6) * k ** 2,
+            "change": change, "a_first": float(right[0]), "a_last": float(right[-1]),
+            "left_max": float(left.max()), "periods": float(tm[-1] - tm[0]) * omega / (2 * np.pi),
+            "mean_level": float(np.mean(eta[:, t > 1.0])),
+            "pass": abs(change) < PROGRESSIVE_H_TARGET}
+
+
 SOLITARY = {"depth": 0.2, "toe": 5.0, "slope": 1 / 19.85, "speed_gauges": {"s1": 2.0, "s2": 3.0, "s3": 4.0},
             "shape_gauge": "s3"}
 
@@ -392,12 +431,13 @@ def analyse_bore(directory, b=BORE):
             "lag": fronts[:, 0] - x_theory, "t_reflected_start": b["x_dam"] / np.sqrt(G * b["h0"])}
 
 
-CASES = ("wavemaker", "solitary_slope", "sloshing", "sloshing_violent", "bore")
+CASES = ("wavemaker", "progressive_wave", "solitary_slope", "sloshing", "sloshing_violent", "bore")
 
 
 def analyse(out):
     r = {"wavemaker": analyse_wavemaker(os.path.join(out, "wavemaker")),
          "wavemaker_fine": analyse_wavemaker(os.path.join(out, "wavemaker_fine")),
+         "progressive_wave": analyse_progressive(os.path.join(out, "progressive_wave")),
          "solitary_slope": analyse_solitary(os.path.join(out, "solitary_slope")),
          "sloshing": analyse_sloshing(os.path.join(out, "sloshing")),
          "sloshing_violent": analyse_violent(os.path.join(out, "sloshing_violent")),

@@ -41,6 +41,22 @@ def plot_wavemaker(plt, out, r, image_dir):
     save(fig, os.path.join(image_dir, "wavemaker.png"))
 
 
+def plot_progressive(plt, out, r, image_dir):
+    """The periodic flume: one gauge's elevation, and the amplitudes of the waves travelling each way."""
+    pw, p = r["progressive_wave"], waves.PROGRESSIVE
+    g = isph_io.gauges(os.path.join(out, "progressive_wave"))
+    fig, axes = plt.subplots(2, 1, figsize=(9, 4.5), sharex=True)
+    axes[0].plot(g["time"], g["e0"] - p["depth"], "b-", lw=0.8)
+    axes[0].set_ylabel("eta at x = 0 (m)")
+    axes[1].plot(pw["time"], 1000 * pw["right"], "b-", label="|A_R|, travelling towards +x")
+    axes[1].plot(pw["time"], 1000 * pw["left"], "g-", label="|A_L|, travelling back")
+    axes[1].axhline(1000 * p["amplitude"], color="r", ls="--", lw=1, label="initial amplitude of the case")
+    axes[1].set_ylabel("amplitude (mm)")
+    axes[1].set_xlabel("t (s)")
+    axes[1].legend(fontsize=7)
+    save(fig, os.path.join(image_dir, "progressive_wave.png"))
+
+
 def plot_solitary(plt, out, r, image_dir):
     """Gauges, the shape at s3, the runup."""
     s = r["solitary_slope"]
@@ -115,7 +131,7 @@ def plot_bore(plt, out, r, image_dir):
 
 def plot_all(out, r, image_dir):
     plt = pyplot(FIGURE_STYLE)
-    for plot in (plot_wavemaker, plot_solitary, plot_sloshing, plot_violent, plot_bore):
+    for plot in (plot_wavemaker, plot_progressive, plot_solitary, plot_sloshing, plot_violent, plot_bore):
         plot(plt, out, r, image_dir)
 
 
@@ -140,6 +156,10 @@ def summary_section(r):
                  f"{q['H']:.4f} m ({100 * q['H_error']:+.1f}%) | {status(abs(q['H_error']) < 0.05)} |")
     L.append("| Wavemaker | period at g2..g4, target 1.2 s | reported | " +
              ", ".join(f"{q['T']:.3f} s" for q in wm["gauges"].values()) + " | |")
+    pw = r["progressive_wave"]
+    L.append(f"| Progressive wave, periodic flume | height change over {pw['periods']:.0f} periods | within 3% | "
+             f"{100 * pw['change']:+.1f}% | {status(pw['pass'])} |")
+    L.append(f"| Progressive wave, periodic flume | omega vs linear theory | reported | {100 * pw['omega_error']:+.2f}% | |")
     L.append(f"| Solitary wave | speed s1..s3 vs sqrt(g (d + H)) = {so['c_theory']:.4f} m/s | reported | "
              f"{so['speed']:.4f} m/s ({100 * so['speed_error']:+.1f}%) | |")
     L.append(f"| Solitary wave | max runup R/d | reported | {so['R_over_d']:.3f} | |")
@@ -201,15 +221,45 @@ def wavemaker_section(r, runs, out, image_rel):
           f" The period is reproduced (within {100 * max(abs(q['T_error']) for q in wm['gauges'].values()):.1f}%). "
           f"Next to the paddle (g0, 0.5 m) the height is {nr['H']:.4f} m "
           f"({100 * (nr['H'] / w['height'] - 1):+.1f}%): the paddle makes the wave it should, and the wave then "
-          "loses height as it travels: numerical damping of a wave only 3 particles high (cases/standing_wave.yaml "
-          "records the same effect: about 8% of the amplitude lost per period at 5 particles per amplitude, less "
-          "than 1% over three periods at 10). Refining to dx = 1/80 m (4 particles per wave height) recovers "
-          f"only {100 * (fine['gauges']['g2']['H'] - wm['gauges']['g2']['H']) / w['height']:.1f}% of H at g2, so "
-          "the target would need a much finer spacing (10 or more particles per wave height, some 10^5 particles "
-          "and more than an hour of computing), or a less dissipative treatment of the free surface; a few-minute "
-          "run cannot meet it. The case was not tuned to meet it.", ""]
+          "loses height as it travels away from it, steadily with distance (docs/theory.md measures it with twelve "
+          "gauges: about 5% of H per metre with shifting, 3% without). Refining to dx = 1/80 m (4 particles per "
+          f"wave height) recovers {100 * (fine['gauges']['g2']['H'] - wm['gauges']['g2']['H']) / w['height']:.1f}% "
+          "of H at g2. The same wave in a periodic flume (next section) does not lose height in time, so the loss "
+          "is not a damping of travelling waves by the scheme as such; what in the flume takes the energy (the "
+          "paddle's wake, the still water the wave train enters, the transient from the beach) is not known yet. "
+          "The case was not tuned to meet the target.", ""]
     L += _beach_wall(wm["penetration"], r["tank_penetration"])
     return L + _run_time(runs, out, "wavemaker", "wavemaker_fine")
+
+
+def progressive_section(r, runs, out, image_rel):
+    pw, p = r["progressive_wave"], waves.PROGRESSIVE
+    k = 2 * np.pi / p["wavelength"]
+    L = ["## Progressive wave in a periodic flume (`cases/progressive_wave.yaml`)", "",
+         f"**Set-up**: one wavelength L = {p['wavelength']} m, periodic along x, flat bed, still depth d = "
+         f"{p['depth']} m (kd = {k * p['depth']:.3f}), amplitude a = {p['amplitude']} m (H = "
+         f"{2 * p['amplitude']} m, the wavemaker's wave), started from linear (Airy) theory: the surface a cos(kx) "
+         "and the particles' velocities of the wave travelling towards +x (`surface_wave.progressive`). dx = 1/60 m. "
+         "Eight gauges an eighth of a wavelength apart.", "",
+         f"**Reference**: linear theory, omega = {pw['omega_linear']:.4f} rad/s (T = "
+         f"{2 * np.pi / pw['omega_linear']:.4f} s); viscous decay of the amplitude 2 nu k^2 = "
+         f"{pw['gamma_viscous']:.1e} 1/s, nothing over the run. The wave's complex amplitude is the gauges' discrete "
+         "Fourier coefficient at k; demodulated at the measured omega and averaged over one period it gives the "
+         "amplitude |A_R| of the wave travelling towards +x and |A_L| of any part travelling back "
+         "(`tools/validation/waves.py`, analyse_progressive).", "",
+         f"![progressive wave]({image_rel}/progressive_wave.png)", "",
+         "| measure | value |", "|---|---|",
+         f"| |A_R| over the first period | {1000 * pw['a_first']:.1f} mm |",
+         f"| |A_R| over the last period ({pw['periods']:.0f} periods later) | {1000 * pw['a_last']:.1f} mm "
+         f"({100 * pw['change']:+.1f}%) |",
+         f"| decay rate of |A_R| (least squares; < 0 is growth) | {pw['gamma']:+.4f} 1/s |",
+         f"| largest |A_L| | {1000 * pw['left_max']:.1f} mm |",
+         f"| omega vs linear theory | {pw['omega']:.4f} rad/s ({100 * pw['omega_error']:+.2f}%) |",
+         f"| mean level after 1 s | {1000 * pw['mean_level']:+.1f} mm |", "",
+         f"Target: the height kept within 3% over the run (the wavemaker's target): {100 * pw['change']:+.1f}%, "
+         f"{status(pw['pass'])}. The first-period amplitude is below the case's a because the initial surface is "
+         "carved from the lattice (a particle is kept when its cell centre lies below the wave).", ""]
+    return L + _run_time(runs, out, "progressive_wave")
 
 
 def solitary_section(r, runs, out, image_rel):
@@ -313,7 +363,8 @@ def section(r, runs, out, image_rel):
     """The water-wave part of docs/validation.md (tools/validate puts it between report.WAVES_BEGIN and
     report.WAVES_END)."""
     L = summary_section(r)
-    for part in (wavemaker_section, solitary_section, sloshing_section, violent_section, bore_section):
+    for part in (wavemaker_section, progressive_section, solitary_section, sloshing_section, violent_section,
+                 bore_section):
         L += part(r, runs, out, image_rel)
     L += shifting_section(shifting_results(out), runs, out)
     L += commands_block("Commands of the shifting study:",
