@@ -199,18 +199,34 @@ TEST_CASE("corrected SPH gradient is exact for a linear field; uncorrected withi
   check_linear_gradient<3>();
 }
 
-TEST_CASE("gradient correction inverts a well-conditioned moment matrix and falls back to identity otherwise",
+TEST_CASE("gradient correction inverts a well-conditioned moment matrix and blends to identity as support empties",
           "[operators]") {
   Mat<2> m;
   m << 1.1, 0.05, 0.05, 0.9;
   CHECK((isph::gradient_correction<2>(m) * m - Mat<2>::Identity()).norm() < 1e-14);
-  // Smallest eigenvalue below the threshold 0.2 (a particle with neighbours on one side only): L = I.
+  // One eigenvalue below lambda_b = 0.2 (neighbours on one side only): exact inverse along the full direction,
+  // f(0.1) = 1 + (1/0.2 - 1) 0.1/0.2 = 3 along the thin one.
   m << 1.0, 0.0, 0.0, 0.1;
-  CHECK(isph::gradient_correction<2>(m) == Mat<2>::Identity());
+  const Mat<2> l = isph::gradient_correction<2>(m);
+  CHECK(l(0, 0) == Approx(1.0));
+  CHECK(l(1, 1) == Approx(3.0));
+  CHECK(std::abs(l(0, 1)) < 1e-14);
   CHECK((isph::gradient_correction<2>(m, 0.05) * m - Mat<2>::Identity()).norm() < 1e-14);
+  // Continuous at lambda_b (1/lambda_b from both sides) and the identity for an empty direction (or a negative
+  // eigenvalue of a degenerate support).
+  for (const double eps : {1e-9, -1e-9}) {
+    m << 1.0, 0.0, 0.0, 0.2 + eps;
+    CHECK(isph::gradient_correction<2>(m)(1, 1) == Approx(5.0).epsilon(1e-6));
+  }
   Mat<3> m3 = Mat<3>::Identity();
-  m3(2, 2) = 0.15;
-  CHECK(isph::gradient_correction<3>(m3) == Mat<3>::Identity());
+  m3(2, 2) = -0.01;
+  CHECK((isph::gradient_correction<3>(m3) - Mat<3>::Identity()).norm() < 1e-14);
+  // A rotated moment matrix gets the same blend in its own axes.
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  Mat<2> r;
+  r << c, -s, s, c;
+  m << 1.0, 0.0, 0.0, 0.1;
+  CHECK((isph::gradient_correction<2>(Mat<2>(r * m * r.transpose())) - r * l * r.transpose()).norm() < 1e-13);
 }
 
 namespace {

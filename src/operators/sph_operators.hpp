@@ -12,6 +12,7 @@
 //       grad(f)_i = L_i sum_j V_j (f_j - f_i) grad_i W_ij,  L_i = [sum_j V_j grad_i W_ij (r_j - r_i)^T]^{-1}
 //   which is exact for linear f wherever L_i exists, including at the free surface and next to walls.
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 
 #include "core/vec.hpp"
 #include "kernels/kernel.hpp"
@@ -40,16 +41,27 @@ struct PairGeometry {
 /// eta^2 of eqs. (1-7) and (1-8).
 inline double laplacian_eta2(double h) { return 0.01 * h * h; }
 
-/// The kernel-gradient correction L_i from the moment matrix M_i = sum_j V_j grad_i W_ij (r_j - r_i)^T.
-/// M_i is symmetric and close to the identity in full support; where its smallest eigenvalue falls below
-/// `min_eigenvalue` (a splash particle with a few neighbours on one side) the correction would amplify noise,
-/// so the uncorrected operator (L = I) is used instead.
+/// The kernel-gradient correction L_i from the moment matrix M_i = sum_j V_j grad_i W_ij (r_j - r_i)^T, blended
+/// towards no correction where the support empties. With M = V diag(lambda) V^T (its symmetric part),
+///   L = V diag(f(lambda_k)) V^T,  f(lambda) = 1 / lambda                                  for lambda >= lambda_b,
+///                                 f(lambda) = 1 + (1 / lambda_b - 1) max(lambda, 0) / lambda_b   below,
+/// the exact inverse (L M = I, a gradient exact for linear fields) wherever every eigenvalue reaches lambda_b =
+/// `blend_eigenvalue`, in full support and on a surface or wall particle; along a direction in which a splash
+/// particle has almost no neighbours f falls linearly to 1, where the inverse would amplify noise. f is continuous,
+/// so a particle whose support thins does not switch its gradient from one step to the next (the earlier rule,
+/// L = I as soon as the smallest eigenvalue fell below 0.2, jumped from 1/0.2 to 1 in that direction and dropped
+/// the correction in the others as well).
 template <int Dim>
-Mat<Dim> gradient_correction(const Mat<Dim>& moment, double min_eigenvalue = 0.2) {
+Mat<Dim> gradient_correction(const Mat<Dim>& moment, double blend_eigenvalue = 0.2) {
   const Mat<Dim> m = 0.5 * (moment + moment.transpose());
-  Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig(m, Eigen::EigenvaluesOnly);
-  if (eig.eigenvalues().minCoeff() < min_eigenvalue) return Mat<Dim>::Identity();
-  return m.inverse();
+  Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig(m);
+  Vec<Dim> f;
+  for (int k = 0; k < Dim; ++k) {
+    const double lambda = eig.eigenvalues()[k];
+    f[k] = lambda >= blend_eigenvalue ? 1.0 / lambda
+                                      : 1.0 + (1.0 / blend_eigenvalue - 1.0) * std::max(lambda, 0.0) / blend_eigenvalue;
+  }
+  return eig.eigenvectors() * f.asDiagonal() * eig.eigenvectors().transpose();
 }
 
 }  // namespace isph
