@@ -3,10 +3,9 @@
 //
 //     update neighbours -> dt = scheme.time_step() -> scheme.step(dt) -> checks, probes, frames
 //
-// A scheme whose step evaluates its forces at other positions than r^n (ISPH's midpoint step) rebuilds the
-// neighbour list itself and says so (rebuilds_neighbours()); the driver then refreshes it only for outputs.
-//
-// and a scheme implements one step as a readable list of stages (see IsphScheme::step).
+// and a scheme implements one step as a readable list of stages (see IsphScheme::step). A scheme whose step
+// evaluates its forces at other positions than r^n (ISPH's midpoint step) rebuilds the neighbour list itself and
+// says so (rebuilds_neighbours()); the driver then refreshes it only for outputs.
 #include <cstdint>
 #include <string>
 

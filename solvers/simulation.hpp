@@ -4,9 +4,8 @@
 //
 //     update_neighbours -> [frame, probes] -> dt = time_step() -> scheme.step(dt) -> check_state -> log
 //
-// (ISPH rebuilds the neighbours inside its step, at the midpoint; the driver then updates them only before an
-// output.)
-// writing everything docs/output.md describes under the output directory.
+// writing everything docs/output.md describes under the output directory. (ISPH rebuilds the neighbours inside its
+// step, at the midpoint; the driver then updates them only before an output.)
 #include <string>
 
 #include "case/case.hpp"
