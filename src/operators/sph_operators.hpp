@@ -54,7 +54,10 @@ inline double laplacian_eta2(double h) { return 0.01 * h * h; }
 template <int Dim>
 Mat<Dim> gradient_correction(const Mat<Dim>& moment, double blend_eigenvalue = 0.2) {
   const Mat<Dim> m = 0.5 * (moment + moment.transpose());
-  Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig(m);
+  // Almost every particle has every eigenvalue above lambda_b: the plain inverse, without the eigenvectors.
+  Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig(m, Eigen::EigenvaluesOnly);
+  if (eig.eigenvalues().minCoeff() >= blend_eigenvalue) return m.inverse();
+  eig.compute(m);
   Vec<Dim> f;
   for (int k = 0; k < Dim; ++k) {
     const double lambda = eig.eigenvalues()[k];
