@@ -75,6 +75,7 @@ isph_add_test(test_operators SOURCES test_operators.cpp LABELS unit ARGS "~[conv
 isph_register_test(test_operators_convergence TARGET test_operators LABELS convergence ARGS "[convergence]")
 isph_add_test(test_ppe_matrix SOURCES test_ppe_matrix.cpp LABELS unit)
 isph_add_test(test_free_surface SOURCES test_free_surface.cpp LABELS unit)
+isph_add_test(test_shifting SOURCES test_shifting.cpp LABELS unit)
 isph_add_test(test_case_reader SOURCES test_case_reader.cpp LABELS unit)
 isph_add_test(test_case_keys SOURCES test_case_keys.cpp LABELS unit)
 isph_add_test(test_time_step SOURCES test_time_step.cpp LABELS unit)

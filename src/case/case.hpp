@@ -111,6 +111,9 @@ struct Case {
     /// where u is carried to the shifted position by u += (dr . grad) u: "interior" (particles without wall
     /// neighbours), "all" or "none"
     std::string velocity_correction = "interior";
+    /// what a free-surface particle itself gets: "tangential" (the shift with its normal part removed, as its
+    /// neighbours get) or "none" (it stays where the flow puts it)
+    std::string free_surface = "tangential";
   } shifting;
 
   struct Wcsph {

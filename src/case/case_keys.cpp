@@ -237,6 +237,12 @@ void declare_keys(V& v, Case& c) {
             "u += (dr . grad) u: those without wall neighbours (`interior`), every one (`all`) or none (`none`). "
             "Next to a wall the one-sided gradient puts its noise into the next pressure (docs/theory.md)."},
            c.shifting.velocity_correction, {"interior", "all", "none"});
+  v.choice({"shifting", "free_surface",
+            "What the free-surface particles themselves get: the shift with its part along the surface normal "
+            "removed (`tangential`, Lind et al. 2012, as their neighbours get) or no shift (`none`). `none` "
+            "halves the growth of a progressive wave and stops that of a standing wave; violent flows collide "
+            "more (docs/theory.md)."},
+           c.shifting.free_surface, {"tangential", "none"});
 
   v.integer({"neighbours", "reorder_interval",
              "Every this many steps (counting from step 0), the particles are sorted by cell for memory locality. 0 "

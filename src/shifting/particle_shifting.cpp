@@ -16,6 +16,7 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
   const double w_dx = s.kernel.value(s.dx);
   const double cap = parameters.max_shift * s.dx;
   std::vector<Vec<Dim>> shift(n, Vec<Dim>::Zero());
+  const bool shift_surface = parameters.free_surface == "tangential";
   double largest = 0.0;
   // Ghosts must carry their sources' positions and velocities after this step's advection, as owned neighbours do.
   s.halo().update_positions(p.position, s.n_owned());
@@ -27,6 +28,7 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
     if (!is_fluid(p.kind[i])) continue;
     const double diffusion = parameters.coefficient * h * p.velocity[i].norm() * dt;
     if (!(diffusion > 0.0)) continue;
+    if (p.free_surface[i] && !shift_surface) continue;
     Vec<Dim> grad_c = Vec<Dim>::Zero();
     bool near_surface = p.free_surface[i] != 0;
     for (auto k = s.neighbours().begin(i); k < s.neighbours().end(i); ++k) {

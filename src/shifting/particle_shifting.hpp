@@ -10,9 +10,12 @@
 //
 // At the free surface grad C is dominated by the missing half-support; shifting along it would spread the surface
 // outwards, so on surface particles and on their neighbours only the tangential part is kept,
-// dr = (I - n n^T) dr_s (Lind et al. 2012, sec. 3.2). Every shift is capped at `max_shift` dx. The velocity is
-// carried to the new position by a first-order Taylor step, u_i += (dr . grad) u_i (Lind et al.), on the particles
-// `velocity_correction` selects: by default those without wall neighbours (the .cpp says why).
+// dr = (I - n n^T) dr_s (Lind et al. 2012, sec. 3.2); `free_surface: none` leaves the surface particles
+// themselves in place (their neighbours still get the tangential shift), which halves the spurious growth of a
+// progressive wave (docs/theory.md, "Shifting the free-surface particles"). Every shift is capped at
+// `max_shift` dx. The velocity is carried to the new position by a first-order Taylor step, u_i += (dr . grad) u_i
+// (Lind et al.), on the particles `velocity_correction` selects: by default those without wall neighbours (the .cpp
+// says why).
 #include <vector>
 
 #include "case/case.hpp"

@@ -296,6 +296,51 @@ def runup_series(directory, s=SOLITARY):
     return np.array(times), np.array(runup)
 
 
+def wet_line_series(directory, s=SOLITARY):
+    """R(t) read from an interpolated wet line: how far up the beach the water film reaches, per frame, as the
+    elevation above still water of that point of the slope.
+
+    Along the slope (coordinate a from the toe, b normal to it, b = 0 on the beach line) the film thickness is
+    tau(a) = integral over b of C(a, b) db, with C = sum_j dx^dim W(r - r_j) over the fluid particles (Wendland C2 at
+    the run's h): the kernel interpolant of the fluid indicator, whose integral across a film is the film's
+    thickness whatever the particle arrangement (one row of particles dx apart gives tau = dx). The integral runs
+    from b = -2h (the kernel reaches into the wall) to b = 2h + 3 dx; deeper water is wet anyway. The wet line is
+    the first point up the slope, walking from 1 m below the still shoreline, where tau drops below dx/2 (half a
+    particle row), interpolated linearly between the samples (dx/4 apart) on either side; a detached splash higher
+    up, past a dry gap, does not count. For a film ending in a row of particles the crossing sits half a spacing
+    beyond the last one, so the reading converges as dx -> 0 instead of moving with the last particle."""
+    from scipy.spatial import cKDTree
+    dx = isph_io.config_number(directory, "particle_spacing")
+    h = isph_io.config_number(directory, "kernel.h_over_dx", 1.3) * dx
+    d, toe, slope = s["depth"], s["toe"], s["slope"]
+    tangent = np.array([1.0, slope]) / np.hypot(1.0, slope)
+    normal = np.array([-slope, 1.0]) / np.hypot(1.0, slope)
+    origin = np.array([toe, 0.0])
+    shoreline = (np.array([toe + d / slope, d]) - origin) @ tangent
+    step = 0.25 * dx
+    b = np.arange(-2.0 * h, 2.0 * h + 3.0 * dx + 0.5 * step, step)
+    times, runup = [], []
+    for path in isph_io.frame_files(directory):
+        f = isph_io.load_frame(path, ("position", "kind", "id"))
+        x = f["position"][f["kind"] == 0]
+        along, across = (x - origin) @ tangent, (x - origin) @ normal
+        near = (across < b[-1] + 2.0 * h) & (along > shoreline - 1.0 - 2.0 * h)
+        a = np.arange(shoreline - 1.0, along[near].max() + 2.0 * h + step, step)
+        grid = origin + a[:, None, None] * tangent + b[None, :, None] * normal
+        points = grid.reshape(-1, 2)
+        pairs = cKDTree(points).sparse_distance_matrix(cKDTree(x[near]), 2.0 * h, output_type="ndarray")
+        c = np.bincount(pairs["i"], neighbours.wendland_c2(pairs["v"], h, 2) * dx * dx, len(points))
+        tau = np.trapz(c.reshape(len(a), len(b)), dx=step, axis=1)
+        dry = np.where(tau < 0.5 * dx)[0]
+        if len(dry) == 0 or dry[0] == 0:
+            raise RuntimeError(f"{path}: no wet film at the start of the wet-line search")
+        k = dry[0]
+        a_wet = a[k - 1] + (tau[k - 1] - 0.5 * dx) / (tau[k - 1] - tau[k]) * step
+        times.append(f["time"])
+        runup.append(a_wet * tangent[1] - d)
+    return np.array(times), np.array(runup)
+
+
 def analyse_solitary(directory, s=SOLITARY):
     H = isph_io.motion_value(directory, "wave_height")
     d = s["depth"]
@@ -323,12 +368,14 @@ def analyse_solitary(directory, s=SOLITARY):
     width = float(t[above[-1]] - t[above[0]]) if len(above) else float("nan")
     width_theory = 2 * np.arccosh(np.sqrt(2.0)) / (K * c)
     rt, R = runup_series(directory, s)
+    wt, W = wet_line_series(directory, s)
     penetration = beach_penetration(directory, SOLITARY_BEACH)
     cot = 1.0 / s["slope"]
     return {"H": H, "d": d, "c_theory": c, "K": K, "speed": speed, "speed_error": speed / c - 1,
             "arrivals": arrivals, "shape_rms": shape_rms, "width": width, "width_theory": width_theory,
             "crest_height": sg["crest"], "runup_t": rt, "runup": R, "R_max": float(R.max()),
             "R_over_d": float(R.max() / d), "R_max_t": float(rt[int(np.argmax(R))]),
+            "wet_t": wt, "wet_runup": W, "wet_R_over_d": float(W.max() / d), "wet_R_max_t": float(wt[int(np.argmax(W))]),
             "synolakis_nonbreaking": 2.831 * np.sqrt(cot) * (H / d) ** 1.25,
             "synolakis_breaking": 1.109 * (H / d) ** 0.582, "penetration": penetration}
 
