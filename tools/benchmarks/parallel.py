@@ -10,12 +10,17 @@
   3D              cases/dam_break_3d.yaml at dx = 20 mm (about 200k particles), the same way, on every R: the
                   per-particle cost and halo volume in 3D that docs/parallel.md projects to 1e8 particles
   classic         cases/dam_break_classic.yaml to t = 1 s, the whole `mpirun -np R isph run` process, for every R
+  ceiling         R independent 1-rank copies of the strong-scaling run at once, for every R > 1: how much slower
+                  each copy steps when R processes share the machine (memory bandwidth and caches; no communication
+                  at all), so R x (1-rank seconds per step) / (a copy's seconds per step) is the most R ranks can
+                  gain here over one, whatever the code does
 
 Writes WORK/parallel.json; docs/benchmarks.md renders it (report.py).
 """
 import datetime
 import os
 import sys
+from concurrent.futures import ThreadPoolExecutor
 
 from validation import isph_io
 
@@ -121,6 +126,28 @@ def classic(bench, ranks):
     return r
 
 
+def ceiling(bench, target, copies, alone):
+    """`copies` independent 1-rank runs of the strong-scaling configuration at once (no MPI between them);
+    `alone` is the 1-rank strong-scaling record, measured by itself."""
+    a = bench.args
+    dx = spacing_for(target)
+    dt = fixed_dt(dx, FRONT_SPEED)
+    log(f"ceiling: {copies} independent 1-rank copies at once, {target} particles, {a.warmup + a.steps} steps each")
+    with ThreadPoolExecutor(copies) as pool:
+        runs = list(pool.map(lambda c: bench.isph_run(f"ceiling_n{target}_x{copies}_{c}", dx, dt, a.warmup + a.steps,
+                                                      1, list(a.petsc)), range(copies)))
+    each = [sum(r["step_seconds"] for r in run["log"][a.warmup:]) / a.steps for run in runs]
+    mean = sum(each) / len(each)
+    rec = {"copies": copies, "target": target, "seconds_per_step_each": each,
+           "seconds_per_step_alone": alone["seconds_per_step"],
+           "slowdown": mean / alone["seconds_per_step"],
+           "ceiling_speedup": copies * alone["seconds_per_step"] / mean,
+           "run_dirs": [os.path.relpath(run["dir"], ROOT) for run in runs]}
+    log(f"  {' / '.join(f'{s:.3f}' for s in each)} s per step each against {alone['seconds_per_step']:.3f} alone: "
+        f"ceiling {rec['ceiling_speedup']:.2f} x on {copies} ranks")
+    return rec
+
+
 def run(bench):
     a = bench.args
     started = now()
@@ -139,6 +166,8 @@ def run(bench):
         dt3 = fixed_dt(dx3, FRONT_SPEED_3D)
         three_d = [measure(bench, None, r, case=CASE_3D, dx=dx3, dt=dt3, tag=f"mpi_3d_r{r}") for r in a.parallel_ranks]
     classics = [] if a.no_parallel_classic else [classic(bench, r) for r in a.parallel_ranks]
+    alone = next((s for s in strong if s["ranks"] == 1), None)
+    ceilings = [ceiling(bench, a.parallel_size, r, alone) for r in a.parallel_ranks if r > 1 and alone]
     result = {
         "started": started,
         "finished": now(),
@@ -152,6 +181,7 @@ def run(bench):
         "weak": weak,
         "three_d": three_d,
         "classic": classics,
+        "ceiling": ceilings,
     }
     write_json(os.path.join(bench.work, "parallel.json"), result)
     log(f"wrote {os.path.join(bench.work, 'parallel.json')}")

@@ -642,6 +642,15 @@ def _parallel(w, par):
         w(f"### Strong scaling, {fmt_n(strong[0]['n_particles'])} particles")
         w("")
         _scaling_tables(w, strong)
+    for c in par.get("ceiling", []):
+        w(f"**The machine's ceiling.** {c['copies']} independent 1-rank copies of the same run at once (no MPI "
+          f"between them, nothing shared but the machine) take {' / '.join(f'{s:.3f}' for s in c['seconds_per_step_each'])} "
+          f"s per step each, against {c['seconds_per_step_alone']:.3f} s alone ({c['slowdown']:.2f} x slower): the "
+          "processes compete for memory bandwidth and the last-level cache, which the sparse matrix-vector products "
+          f"of AMG and the neighbour sums are bound by. So {c['copies']} ranks cannot step this case more than "
+          f"**{c['ceiling_speedup']:.2f} x** faster than one on this machine, whatever the partition or the "
+          "communication (they add to it).")
+        w("")
     weak = par.get("weak", [])
     if len(weak) == 2:
         one, many = weak
@@ -698,6 +707,10 @@ def _parallel(w, par):
             w(f"| strong scaling 1 -> 2 ranks at {fmt_n(two['n_particles'])} particles >= {STRONG_TARGET} x | "
               f"{base['seconds_per_step']:.3f} -> {two['seconds_per_step']:.3f} s per step: {sp:.2f} x | "
               f"{status(sp >= STRONG_TARGET)} |")
+            for c in par.get("ceiling", []):
+                if c["copies"] == 2:
+                    w(f"| (the machine's ceiling for 2 ranks, two independent copies at once) | "
+                      f"{c['ceiling_speedup']:.2f} x; measured / ceiling {sp / c['ceiling_speedup']:.2f} | |")
     two = next((r for r in classics if r["ranks"] == 2), None)
     if two:
         t = two["process_wall_seconds"]

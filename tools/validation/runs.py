@@ -71,11 +71,15 @@ SHIFTING_RUNS = [(f"shifting_{flow}_{state}", case, args + ["--set", f"shifting.
 # The wavemaker at a finer spacing, dx = 1/80 m (4 particles per wave height), to show how the wave height at the
 # gauges depends on resolution.
 WAVEMAKER_FINE = ["--set", "particle_spacing=0.0125", "--set", "geometry.0.min=[-0.0375, 0.0]"]
+# The solitary wave at half the spacing, dx = 5 mm (4 particles per wave height), for the runup's convergence
+# between two resolutions (the paddle's 0.03 m box holds six wall layers at this spacing).
+SOLITARY_FINE = ["--set", "particle_spacing=0.005"]
 
 
 def wave_runs():
     runs = [Run(name, f"cases/{name}.yaml", note="the case file as it is") for name in WAVE_RUNS]
     runs.append(Run("wavemaker_fine", "cases/wavemaker.yaml", WAVEMAKER_FINE, note="dx = 1/80 m"))
+    runs.append(Run("solitary_slope_fine", "cases/solitary_slope.yaml", SOLITARY_FINE, note="dx = 5 mm"))
     runs += [Run(name, case, args, note="shifting study: " + name.rsplit("_", 1)[1])
              for name, case, args in SHIFTING_RUNS]
     return runs
@@ -86,7 +90,8 @@ STANDING_LONG = ["--set", "time.end=11.5"]
 
 def group_of(run):
     """Which group of --only a run belongs to."""
-    if run.name in WAVE_RUNS or run.name.startswith("shifting_") or run.name == "wavemaker_fine":
+    if run.name in WAVE_RUNS or run.name.startswith("shifting_") or run.name in ("wavemaker_fine",
+                                                                                      "solitary_slope_fine"):
         return "waves"
     if run.name in ("standing_wave", "hydrostatic"):
         return run.name
@@ -101,6 +106,8 @@ def all_runs(only=None):
     """Every validation run, or those of the groups in `only` (a subset of GROUPS)."""
     impact = [Run(name, case, args, note=note) for name, case, args, note in IMPACT_RUNS]
     runs = impact[:1] + _channel_and_still_runs() + wave_runs() + impact[1:]
+    # The fine solitary wave is the longest run (about 20 minutes on a shared core): first.
+    runs.sort(key=lambda run: run.name != "solitary_slope_fine")
     if only:
         runs = [r for r in runs if group_of(r) in only]
     return runs

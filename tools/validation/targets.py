@@ -27,6 +27,7 @@ NOISE_TARGET = 0.3            # ISPH / WCSPH temporal noise at every dam-break p
 IMPACT_TARGET = 0.10          # first-impact peak at p1 between dx and dx/2, and between dt and dt/2
 FALL_TARGET = 0.01            # first column beside a wall falls at g within 1%
 SOLITARY_CREST_TARGET, SOLITARY_WIDTH_TARGET = 0.02, 0.05
+RUNUP_TARGET = 0.05   # the issue's: the maximum runup within 5% between dx = 10 and 5 mm
 IMPACT_WINDOW = 0.05          # s after the wetting of p1: the surge tongue wets the probe before the flow turns
                               # up the wall (a window of 20 ms, isph compare's, can end before the rise)
 
@@ -143,6 +144,7 @@ def analyse(out, results, wave_results, compare_dir=None):
          "standing": standing_wave_long(d("standing_wave_long")),
          "wavemaker": {name: g["H_error"] for name, g in wave_results["wavemaker"]["gauges"].items()},
          "solitary": wave_results["solitary_slope"],
+         "solitary_fine": wave_results["solitary_slope_fine"],
          "impact": {name: first_impact(d(name))
                     for name in ("dam_break_impact", "dam_break_impact_fine", "dam_break_impact_dt_half")},
          "noise": compare_noise(compare_dir)}
@@ -163,7 +165,9 @@ def section(r):
     base, fine, half = im["dam_break_impact"], im["dam_break_impact_fine"], im["dam_break_impact_dt_half"]
     dx_change = fine["peak"] / base["peak"] - 1.0
     dt_change = half["peak"] / base["peak"] - 1.0
-    so = r["solitary"]
+    so, so_fine = r["solitary"], r["solitary_fine"]
+    runup_change = so_fine["wet_R_over_d"] / so["wet_R_over_d"] - 1.0
+    excursion_change = so_fine["wet_excursion_over_d"] / so["wet_excursion_over_d"] - 1.0
     crest_error = so["crest_height"] / so["H"] - 1.0
     width_error = so["width"] / so["width_theory"] - 1.0
     wm = r["wavemaker"]
@@ -207,8 +211,11 @@ def section(r):
          f"| solitary wave on 1:19.85, H/d = 0.1: crest at the shape gauge, width at half height | -2.4%, -14% | "
          f"{100 * crest_error:+.1f}%, {100 * width_error:+.1f}% | within 2% and 5% | "
          f"{_met(abs(crest_error) <= SOLITARY_CREST_TARGET and abs(width_error) <= SOLITARY_WIDTH_TARGET)} |",
-         "| solitary wave runup converged between two resolutions, interpolated wet line | not measured | "
-         "not measured (one resolution in this page) | within 5% | not met |"]
+         f"| solitary wave runup converged between two resolutions, interpolated wet line: max R/d above still "
+         f"water at dx = 10, 5 mm (the excursion above each run's resting shoreline) | not measured | "
+         f"{so['wet_R_over_d']:.3f}, {so_fine['wet_R_over_d']:.3f} ({100 * runup_change:+.1f}%; excursion "
+         f"{so['wet_excursion_over_d']:.3f}, {so_fine['wet_excursion_over_d']:.3f}, {100 * excursion_change:+.1f}%) | "
+         f"within 5% | {_met(abs(runup_change) <= RUNUP_TARGET)} |"]
     if r["noise"] is not None:
         ratios = r["noise"]
         L.append("| dam-break wall probes, temporal pressure noise ISPH / WCSPH (docs/compare.md) | 0.5-2.7x | "

@@ -369,6 +369,10 @@ def analyse_solitary(directory, s=SOLITARY):
     width_theory = 2 * np.arccosh(np.sqrt(2.0)) / (K * c)
     rt, R = runup_series(directory, s)
     wt, W = wet_line_series(directory, s)
+    # The run's own shoreline at rest, before the wave reaches the beach (its front passes x = 4 m at about 4 s):
+    # the wedge of water on the 1:19.85 slope cannot thin below about a particle, so the resting wet line lies
+    # below still water by an amount that shrinks with dx (about 1.8 dx at 10 and at 5 mm).
+    rest = float(np.mean(W[(wt >= 1.0) & (wt <= 4.0)]))
     penetration = beach_penetration(directory, SOLITARY_BEACH)
     cot = 1.0 / s["slope"]
     return {"H": H, "d": d, "c_theory": c, "K": K, "speed": speed, "speed_error": speed / c - 1,
@@ -376,6 +380,7 @@ def analyse_solitary(directory, s=SOLITARY):
             "crest_height": sg["crest"], "runup_t": rt, "runup": R, "R_max": float(R.max()),
             "R_over_d": float(R.max() / d), "R_max_t": float(rt[int(np.argmax(R))]),
             "wet_t": wt, "wet_runup": W, "wet_R_over_d": float(W.max() / d), "wet_R_max_t": float(wt[int(np.argmax(W))]),
+            "wet_rest": rest, "wet_excursion_over_d": float((W.max() - rest) / d),
             "synolakis_nonbreaking": 2.831 * np.sqrt(cot) * (H / d) ** 1.25,
             "synolakis_breaking": 1.109 * (H / d) ** 0.582, "penetration": penetration}
 
@@ -486,6 +491,7 @@ def analyse(out):
          "wavemaker_fine": analyse_wavemaker(os.path.join(out, "wavemaker_fine")),
          "progressive_wave": analyse_progressive(os.path.join(out, "progressive_wave")),
          "solitary_slope": analyse_solitary(os.path.join(out, "solitary_slope")),
+         "solitary_slope_fine": analyse_solitary(os.path.join(out, "solitary_slope_fine")),
          "sloshing": analyse_sloshing(os.path.join(out, "sloshing")),
          "sloshing_violent": analyse_violent(os.path.join(out, "sloshing_violent")),
          "bore": analyse_bore(os.path.join(out, "bore"))}

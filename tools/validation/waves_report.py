@@ -74,7 +74,10 @@ def plot_solitary(plt, out, r, image_dir):
     axes[1].plot(tau[m], 1 / np.cosh(tau[m]) ** 2, "r--", label="H sech^2(K c (t - t_crest))")
     axes[1].set_xlabel("K c (t - t_crest)"), axes[1].set_ylabel("eta / H"), axes[1].legend(fontsize=7)
     axes[1].set_title("shape before the slope")
-    axes[2].plot(s["runup_t"], s["runup"] / s["d"], "b.-", ms=3, label="isph")
+    fine = r["solitary_slope_fine"]
+    axes[2].plot(s["wet_t"], s["wet_runup"] / s["d"], "b.-", ms=3, label="wet line, dx = 10 mm")
+    axes[2].plot(fine["wet_t"], fine["wet_runup"] / fine["d"], "c.-", ms=3, label="wet line, dx = 5 mm")
+    axes[2].plot(s["runup_t"], s["runup"] / s["d"], "k:", lw=0.8, label="highest particle, dx = 10 mm")
     axes[2].axhline(s["synolakis_breaking"], color="r", ls="--", label="Synolakis, breaking law")
     axes[2].axhline(s["synolakis_nonbreaking"], color="g", ls=":", label="Synolakis, non-breaking law")
     axes[2].set_xlabel("t (s)"), axes[2].set_ylabel("R / d"), axes[2].legend(fontsize=7)
@@ -162,7 +165,7 @@ def summary_section(r):
     L.append(f"| Progressive wave, periodic flume | omega vs linear theory | reported | {100 * pw['omega_error']:+.2f}% | |")
     L.append(f"| Solitary wave | speed s1..s3 vs sqrt(g (d + H)) = {so['c_theory']:.4f} m/s | reported | "
              f"{so['speed']:.4f} m/s ({100 * so['speed_error']:+.1f}%) | |")
-    L.append(f"| Solitary wave | max runup R/d | reported | {so['R_over_d']:.3f} | |")
+    L.append(f"| Solitary wave | max runup R/d (wet line) | reported | {so['wet_R_over_d']:.3f} | |")
     L.append(f"| Sloshing | free-decay frequency vs omega_1 = {sl['omega1']:.4f} rad/s | within 2% | "
              f"{sl['omega']:.4f} rad/s ({100 * sl['error']:+.2f}%) | {status(sl['pass'])} |")
     L.append(f"| Bore | front speed ({waves.BORE['fit_from']}-{waves.BORE['fit_to']} m) vs Stoker S = "
@@ -263,7 +266,7 @@ def progressive_section(r, runs, out, image_rel):
 
 
 def solitary_section(r, runs, out, image_rel):
-    so = r["solitary_slope"]
+    so, fine = r["solitary_slope"], r["solitary_slope_fine"]
     L = ["## Solitary wave on a 1:19.85 beach (`cases/solitary_slope.yaml`)", "",
          f"**Set-up**: depth d = {so['d']} m, H = {so['H']} m (H/d = {so['H'] / so['d']:.2f}), Goring's paddle; "
          "toe of the 1:19.85 beach at x = 5 m; gauges s1, s2, s3 at x = 2, 3, 4 m on the flat bed, s4 and s5 over "
@@ -275,9 +278,10 @@ def solitary_section(r, runs, out, image_rel):
          "R/d = 1.109 (H/d)^0.582 for waves that break on the slope; by his experiments, waves higher than about "
          "H/d = 0.045 break on this slope, so the breaking law is the one that applies at H/d = 0.1.", "",
          f"![solitary]({image_rel}/solitary_slope.png)", "",
-         "*Left: elevation at the gauges. Centre: the wave at s3 (x = 4 m) against sech^2. Right: runup R(t) (the "
-         "highest fluid particle in contact with the beach, isolated splash particles excluded) against the two "
-         "laws of Synolakis.*", "",
+         "*Left: elevation at the gauges. Centre: the wave at s3 (x = 4 m) against sech^2. Right: runup R(t) read "
+         "from the interpolated wet line at both spacings (where the kernel-interpolated film thickness on the beach "
+         "falls below dx/2, tools/validation/waves.py `wet_line_series`) and, dotted, the highest fluid particle "
+         "in contact with the beach (isolated splash particles excluded), against the two laws of Synolakis.*", "",
          "| measure | isph | reference | difference |", "|---|---|---|---|",
          f"| speed from the crest times at s1..s3 (m/s) | {so['speed']:.4f} | {so['c_theory']:.4f} | "
          f"{100 * so['speed_error']:+.1f}% |",
@@ -286,16 +290,42 @@ def solitary_section(r, runs, out, image_rel):
          f"| width at half height at s3 (s) | {so['width']:.3f} | {so['width_theory']:.3f} | "
          f"{100 * (so['width'] / so['width_theory'] - 1):+.1f}% |",
          f"| rms deviation from H sech^2 for K c abs(t - t_crest) < 2, / H | {so['shape_rms']:.3f} | 0 | |",
-         f"| max runup R/d (at t = {so['R_max_t']:.2f} s) | {so['R_over_d']:.3f} | breaking law "
-         f"{so['synolakis_breaking']:.3f}, non-breaking law {so['synolakis_nonbreaking']:.3f} | |", "",
-         "No target is asserted for this case; the numbers above are what the run gives. The speed matches "
-         "sqrt(g (d + H)); the measured wave is a little lower and narrower than the sech^2 profile. The runup "
-         f"is {100 * (so['R_over_d'] / so['synolakis_breaking'] - 1):+.0f}% off the breaking-wave law. It is read "
-         "from particle centres (uncertain by about dx/2 = 0.025 d), and at 2 particles per wave height the "
-         "uprush on the slope is a film one or two particles thick, so the runup is the least resolved number of "
-         "this case; the time history R(t) shows it.", ""]
+         f"| max runup R/d, wet line, dx = 10 mm (at t = {so['wet_R_max_t']:.2f} s) | {so['wet_R_over_d']:.3f} | "
+         f"breaking law {so['synolakis_breaking']:.3f}, non-breaking law {so['synolakis_nonbreaking']:.3f} | "
+         f"{100 * (so['wet_R_over_d'] / so['synolakis_breaking'] - 1):+.0f}% |",
+         f"| max runup R/d, wet line, dx = 5 mm (at t = {fine['wet_R_max_t']:.2f} s) | {fine['wet_R_over_d']:.3f} | "
+         f"breaking law {so['synolakis_breaking']:.3f} | "
+         f"{100 * (fine['wet_R_over_d'] / so['synolakis_breaking'] - 1):+.0f}% |",
+         f"| resting shoreline before the wave (wet line, mean over 1-4 s), / d, dx = 10 mm, 5 mm | "
+         f"{so['wet_rest'] / so['d']:+.3f}, {fine['wet_rest'] / fine['d']:+.3f} | 0 | |",
+         f"| max excursion of the wet line above the resting shoreline, / d, dx = 10 mm, 5 mm | "
+         f"{so['wet_excursion_over_d']:.3f}, {fine['wet_excursion_over_d']:.3f} | | "
+         f"{100 * (fine['wet_excursion_over_d'] / so['wet_excursion_over_d'] - 1):+.1f}% between the spacings |",
+         f"| max runup R/d, highest particle in contact, dx = 10 mm (at t = {so['R_max_t']:.2f} s) | "
+         f"{so['R_over_d']:.3f} | | |",
+         f"| crest height at s3, width at half height at s3, dx = 5 mm | {fine['crest_height']:.4f} m, "
+         f"{fine['width']:.3f} s | {so['H']:.4f} m, {so['width_theory']:.3f} s | "
+         f"{100 * (fine['crest_height'] / so['H'] - 1):+.1f}%, {100 * (fine['width'] / fine['width_theory'] - 1):+.1f}% |",
+         "",
+         "The speed matches sqrt(g (d + H)); the measured wave is a little lower and narrower than the sech^2 "
+         "profile (the crest and width targets of the ISPH-core issue are in the table at the top of this page). "
+         "The runup is read from the wet line: the first point up the beach where the kernel-interpolated film "
+         "thickness falls below half a particle row, interpolated between samples dx/4 apart, so that it moves "
+         "continuously with the film's tip and not by whole particles, and ignores a film's top surface, which the "
+         "highest-particle reading counts as runup. Between dx = 10 and 5 mm the maximum changes by "
+         f"{100 * (fine['wet_R_over_d'] / so['wet_R_over_d'] - 1):+.1f}% (target: within 5%), and most of that "
+         "is the shoreline at rest: before the wave arrives the wet line lies "
+         f"{-1e3 * so['wet_rest']:.1f} mm and {-1e3 * fine['wet_rest']:.1f} mm below still water (the water's "
+         "wedge on the gentle slope ends where it is about a particle deep, and the level settles a little), so the "
+         "excursion above each run's own resting shoreline changes by only "
+         f"{100 * (fine['wet_excursion_over_d'] / so['wet_excursion_over_d'] - 1):+.1f}%. The target is read "
+         "above still water, as runup is defined, and is not met; the resting offset is a discretisation error "
+         "that halves with dx. Both spacings "
+         f"stay {100 * (1 - fine['wet_R_over_d'] / so['synolakis_breaking']):.0f}% or more below the breaking-wave "
+         "law: the uprush on the slope is a film one or two particles thick at 10 mm and a few at 5 mm, which stops "
+         "short of the laboratory's wet line.", ""]
     L += _beach_wall(so["penetration"], r["tank_penetration"])
-    return L + _run_time(runs, out, "solitary_slope")
+    return L + _run_time(runs, out, "solitary_slope", "solitary_slope_fine")
 
 
 def sloshing_section(r, runs, out, image_rel):
