@@ -131,8 +131,7 @@ TEST_CASE("shifting makes a disordered block more uniform, moves surface neighbo
   CHECK(spread_after < 0.9 * spread_before);
 }
 
-TEST_CASE("free_surface: none leaves the surface particles in place and every other shift as it was",
-          "[shifting]") {
+TEST_CASE("free_surface: none leaves the surface particles in place and every other shift as it was", "[shifting]") {
   DisorderedBlock tangential("tangential"), none("none");
   REQUIRE(tangential.s.n_owned() == none.s.n_owned());
   tangential.s.refresh_neighbours();

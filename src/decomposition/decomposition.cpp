@@ -311,11 +311,9 @@ template <int Dim>
 bool Decomposition<Dim>::has_far_strays(const Particles<Dim>& p, const OwnerTable<Dim>& table) const {
   if (comm_.size() == 1) return false;
   bool far = false;
-  const std::uint64_t lo = splitters_[comm_.rank()], hi = splitters_[comm_.rank() + 1];
   for (std::size_t i = 0; i < p.n_owned() && !far; ++i) {
     const Cell c = cell_of(p.position[i]);
-    const std::uint64_t key = key_of(c);
-    if (key >= lo && key < hi) continue;  // in an own cell: the common case
+    if (table.own(c)) continue;  // in an own cell: the common case
     far = !table.near_own(c);
   }
   return comm_.any(far);
@@ -386,6 +384,20 @@ void OwnerTable<Dim>::build(const Decomposition<Dim>& d, const Particles<Dim>& p
   }
   for (std::size_t k = 0; k < ranks_.size(); ++k)
     if (ranks_[k] == d.comm().rank()) me_ = static_cast<int>(k);
+  // own() over the box itself.
+  std::size_t volume0 = 1;
+  for (int a = 0; a < Dim; ++a) volume0 *= static_cast<std::size_t>(hi_[a] - lo_[a] + 1);
+  own_.assign(volume0, 0);
+  {
+    Cell u = lo_;
+    for (std::size_t k = 0; k < volume0; ++k) {
+      own_[k] = me_ >= 0 && owner_bit[index(u, 2)] == me_;
+      for (int a = 0; a < Dim; ++a) {
+        if (++u[a] <= hi_[a]) break;
+        u[a] = lo_[a];
+      }
+    }
+  }
   words_ = (ranks_.size() + 63) / 64;
   // near() over the box widened by one: the owners of the 3^Dim cells around each.
   near_.assign(volume1 * words_, 0);

@@ -164,6 +164,8 @@ class OwnerTable {
 
   /// Whether this rank is in near(c); c must be a cell of one of the particles the table was built for.
   bool near_own(const Cell& c) const;
+  /// Whether this rank owns the cell c itself (c as for near_own): a table lookup instead of a Hilbert index.
+  bool own(const Cell& c) const { return active_ && me_ >= 0 && own_[index(c, 0)] != 0; }
   /// Append targets(c) to `out`, never (this rank, no shift); c as for near_own.
   void targets(const Cell& c, std::vector<Target>& out) const;
   /// Whether any target can exist (several ranks or a periodic axis).
@@ -179,6 +181,7 @@ class OwnerTable {
   int me_ = -1;                      ///< this rank's bit, -1 if it owns nothing nearby
   std::size_t words_ = 1;            ///< 64-bit words per mask
   std::vector<std::uint64_t> near_;  ///< near() mask of every cell of the box widened by one
+  std::vector<char> own_;            ///< whether this rank owns each cell of the box itself
 };
 
 }  // namespace isph

@@ -11,6 +11,7 @@
 //   gradient, difference form with the kernel-gradient correction of Bonet & Lok (1999):
 //       grad(f)_i = L_i sum_j V_j (f_j - f_i) grad_i W_ij,  L_i = [sum_j V_j grad_i W_ij (r_j - r_i)^T]^{-1}
 //   which is exact for linear f wherever L_i exists, including at the free surface and next to walls.
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 
@@ -54,10 +55,11 @@ inline double laplacian_eta2(double h) { return 0.01 * h * h; }
 template <int Dim>
 Mat<Dim> gradient_correction(const Mat<Dim>& moment, double blend_eigenvalue = 0.2) {
   const Mat<Dim> m = 0.5 * (moment + moment.transpose());
-  // Almost every particle has every eigenvalue above lambda_b: the plain inverse, without the eigenvectors.
-  Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig(m, Eigen::EigenvaluesOnly);
-  if (eig.eigenvalues().minCoeff() >= blend_eigenvalue) return m.inverse();
-  eig.compute(m);
+  // Almost every particle has every eigenvalue above lambda_b: the plain inverse. M - lambda_b I is then positive
+  // definite, which a Cholesky factorisation tells far more cheaply than the eigenvalues (the iterative symmetric
+  // eigensolver was 3.6% of a 640k-particle step, measured with perf).
+  if (Eigen::LLT<Mat<Dim>>(m - blend_eigenvalue * Mat<Dim>::Identity()).info() == Eigen::Success) return m.inverse();
+  Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig(m);
   Vec<Dim> f;
   for (int k = 0; k < Dim; ++k) {
     const double lambda = eig.eigenvalues()[k];

@@ -643,13 +643,20 @@ def _parallel(w, par):
         w("")
         _scaling_tables(w, strong)
     for c in par.get("ceiling", []):
+        each = " / ".join(f"{s:.3f}" for s in c["seconds_per_step_each"])
         w(f"**The machine's ceiling.** {c['copies']} independent 1-rank copies of the same run at once (no MPI "
-          f"between them, nothing shared but the machine) take {' / '.join(f'{s:.3f}' for s in c['seconds_per_step_each'])} "
-          f"s per step each, against {c['seconds_per_step_alone']:.3f} s alone ({c['slowdown']:.2f} x slower): the "
-          "processes compete for memory bandwidth and the last-level cache, which the sparse matrix-vector products "
-          f"of AMG and the neighbour sums are bound by. So {c['copies']} ranks cannot step this case more than "
-          f"**{c['ceiling_speedup']:.2f} x** faster than one on this machine, whatever the partition or the "
-          "communication (they add to it).")
+          f"between them, nothing shared but the machine) take {each} s per step each, against "
+          f"{c['seconds_per_step_alone']:.3f} s for the 1-rank run alone: {c['slowdown']:.2f} x its time, a ceiling "
+          f"of {c['ceiling_speedup']:.2f} x for {c['copies']} ranks.")
+        if c["slowdown"] > 1.05:
+            w("The processes compete for memory bandwidth and the last-level cache, which the sparse matrix-vector "
+              "products of AMG and the neighbour sums are bound by: no partition or communication scheme can beat "
+              "that ceiling here.")
+        else:
+            w("No contention: the copies step as fast as one alone (within the machine's own variation, which on "
+              "this VM reached 50% between consecutive runs of the same binary on 2026-12-16). Memory bandwidth does not bind "
+              f"{c['copies']} processes here, so what {c['copies']} ranks lose against {c['copies']} x is the code's: "
+              "the stages that do not halve (the stage table above), communication and waiting at the collectives.")
         w("")
     weak = par.get("weak", [])
     if len(weak) == 2:
