@@ -167,6 +167,8 @@ isph_validation_test(standing_wave_3d_coarse standing_wave tests/integration/sta
 # +2.13% for the same three runs: the spread between frame intervals fell from 2.9% to 0.9%, but the period at this
 # setting now fails the check, so the step sequence was not the only cause. Four steps per 0.07 s of wave (dt about
 # 0.017 s, 25 particles per depth) resolve the time well; the next suspect is the resolution across the 6 dx slice.
+# With `shifting.free_surface: none` (build 47fd6ab, one run): +1.58% (the default: +2.11% again), odd-mode decay
+# -0.024 1/s against +0.090; not enabled with that setting, since the test checks the default scheme.
 set_tests_properties(standing_wave_3d_coarse PROPERTIES DISABLED TRUE)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/waves.cmake)
