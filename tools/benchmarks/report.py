@@ -653,10 +653,10 @@ def _parallel(w, par):
               "products of AMG and the neighbour sums are bound by: no partition or communication scheme can beat "
               "that ceiling here.")
         else:
-            w("No contention: the copies step as fast as one alone (within the machine's own variation, which on "
-              "this VM reached 50% between consecutive runs of the same binary on 2026-12-16). Memory bandwidth does not bind "
-              f"{c['copies']} processes here, so what {c['copies']} ranks lose against {c['copies']} x is the code's: "
-              "the stages that do not halve (the stage table above), communication and waiting at the collectives.")
+            w("No contention: the copies step as fast as one alone, within the machine's run-to-run variation "
+              f"(docs/parallel.md). Memory bandwidth does not bind {c['copies']} processes here, so what "
+              f"{c['copies']} ranks lose against {c['copies']} x is the code's: the stages that do not halve (the "
+              "stage table above), communication and waiting at the collectives.")
         w("")
     weak = par.get("weak", [])
     if len(weak) == 2:

@@ -37,6 +37,13 @@ def shepard_average(x, p, h):
     return np.bincount(i, w * p[j], len(p)) / np.bincount(i, w, len(p))
 
 
+def kernel_sum_at(points, x, h, volume):
+    """C(r) = sum_j volume W(r - x_j) at every one of `points` (not particles themselves): the Wendland C2
+    interpolant of the indicator of the particles x, each of the given volume."""
+    pairs = cKDTree(points).sparse_distance_matrix(cKDTree(x), 2.0 * h, output_type="ndarray")
+    return np.bincount(pairs["i"], wendland_c2(pairs["v"], h, x.shape[1]) * volume, len(points))
+
+
 def nearest_distance(x, points=None):
     """For every point of x, the distance to the nearest other point of x, or with `points` given, to the nearest
     of `points`."""

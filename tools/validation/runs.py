@@ -90,8 +90,7 @@ STANDING_LONG = ["--set", "time.end=11.5"]
 
 def group_of(run):
     """Which group of --only a run belongs to."""
-    if run.name in WAVE_RUNS or run.name.startswith("shifting_") or run.name in ("wavemaker_fine",
-                                                                                      "solitary_slope_fine"):
+    if run.name in {r.name for r in wave_runs()}:
         return "waves"
     if run.name in ("standing_wave", "hydrostatic"):
         return run.name

@@ -309,7 +309,6 @@ def wet_line_series(directory, s=SOLITARY):
     particle row), interpolated linearly between the samples (dx/4 apart) on either side; a detached splash higher
     up, past a dry gap, does not count. For a film ending in a row of particles the crossing sits half a spacing
     beyond the last one, so the reading converges as dx -> 0 instead of moving with the last particle."""
-    from scipy.spatial import cKDTree
     dx = isph_io.config_number(directory, "particle_spacing")
     h = isph_io.config_number(directory, "kernel.h_over_dx", 1.3) * dx
     d, toe, slope = s["depth"], s["toe"], s["slope"]
@@ -327,9 +326,7 @@ def wet_line_series(directory, s=SOLITARY):
         near = (across < b[-1] + 2.0 * h) & (along > shoreline - 1.0 - 2.0 * h)
         a = np.arange(shoreline - 1.0, along[near].max() + 2.0 * h + step, step)
         grid = origin + a[:, None, None] * tangent + b[None, :, None] * normal
-        points = grid.reshape(-1, 2)
-        pairs = cKDTree(points).sparse_distance_matrix(cKDTree(x[near]), 2.0 * h, output_type="ndarray")
-        c = np.bincount(pairs["i"], neighbours.wendland_c2(pairs["v"], h, 2) * dx * dx, len(points))
+        c = neighbours.kernel_sum_at(grid.reshape(-1, 2), x[near], h, dx * dx)
         tau = np.trapz(c.reshape(len(a), len(b)), dx=step, axis=1)
         dry = np.where(tau < 0.5 * dx)[0]
         if len(dry) == 0 or dry[0] == 0:
