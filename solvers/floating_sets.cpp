@@ -44,7 +44,7 @@ void pin_floating_sets(const ParticleSystem<Dim>& s, const std::vector<char>& an
   const PetscInt n_rows = sys.n_local, lo = sys.row_start, hi = sys.row_start + sys.n_local;
   RowSets sets(n_rows);
   for (PetscInt r = 0; r < n_rows; ++r)
-    for (PetscInt k = sys.row_ptr[r] + 1; k < sys.row_ptr[r + 1]; ++k)
+    for (PetscInt k = sys.row_ptr[r]; k < sys.row_ptr[r + 1]; ++k)
       if (sys.col[k] >= lo && sys.col[k] < hi) sets.join(r, sys.col[k] - lo);
 
   // Labels of the local sets, by root: -1 when anchored, else the smallest global row of the set.
@@ -63,7 +63,7 @@ void pin_floating_sets(const ParticleSystem<Dim>& s, const std::vector<char>& an
         ghost_of_row.emplace(sys.row_of[g], static_cast<std::int32_t>(g));
     std::vector<std::pair<PetscInt, std::int32_t>> remote;
     for (PetscInt r = 0; r < n_rows; ++r)
-      for (PetscInt k = sys.row_ptr[r] + 1; k < sys.row_ptr[r + 1]; ++k)
+      for (PetscInt k = sys.row_ptr[r]; k < sys.row_ptr[r + 1]; ++k)
         if (sys.col[k] < lo || sys.col[k] >= hi) remote.emplace_back(r, ghost_of_row.at(sys.col[k]));
     // Propagate the smallest label along the couplings until it is the same on every row of a global set.
     std::vector<PetscInt> particle_label(n, std::numeric_limits<PetscInt>::max());
@@ -117,8 +117,9 @@ void pin_floating_sets(const ParticleSystem<Dim>& s, const std::vector<char>& an
   sys.n_pinned = 0;
   for (PetscInt r = 0; r < n_rows; ++r) {
     if (label[sets.find(r)] != lo + r) continue;
-    const PetscInt d = sys.row_ptr[r];
-    for (PetscInt k = d + 1; k < sys.row_ptr[r + 1]; ++k) sys.val[k] = 0.0;
+    const PetscInt d = sys.diagonal(r);
+    for (PetscInt k = sys.row_ptr[r]; k < sys.row_ptr[r + 1]; ++k)
+      if (k != d) sys.val[k] = 0.0;
     sys.rhs[r] = sys.val[d] * p.pressure[sys.particle[r]];
     ++sys.n_pinned;
   }

@@ -1,5 +1,6 @@
 #include "solvers/ppe_assembly.hpp"
 
+#include <algorithm>
 #include <numeric>
 
 #include "boundary/wall_boundary.hpp"
@@ -21,7 +22,42 @@ bool has_fluid_neighbour(const ParticleSystem<Dim>& s, std::size_t w) {
   return false;
 }
 
+/// Sort the entries [begin, end) of a row by column and sum entries of the same column (a particle and its own
+/// periodic image in a short periodic box are both neighbours). Returns the new end. Insertion sort: a row has
+/// 20-60 entries that come nearly in order (neighbours by cell, rows numbered in particle order, which is by cell).
+PetscInt sort_row(PetscInt begin, PetscInt end, std::vector<PetscInt>& col, std::vector<PetscScalar>& val) {
+  for (PetscInt k = begin + 1; k < end; ++k) {
+    const PetscInt c = col[k];
+    const PetscScalar v = val[k];
+    PetscInt m = k;
+    for (; m > begin && col[m - 1] > c; --m) {
+      col[m] = col[m - 1];
+      val[m] = val[m - 1];
+    }
+    col[m] = c;
+    val[m] = v;
+  }
+  PetscInt last = begin;
+  for (PetscInt k = begin + 1; k < end; ++k) {
+    if (col[k] == col[last]) {
+      val[last] += val[k];
+    } else {
+      ++last;
+      col[last] = col[k];
+      val[last] = val[k];
+    }
+  }
+  return end > begin ? last + 1 : begin;
+}
+
 }  // namespace
+
+PetscInt PpeSystem::diagonal(PetscInt r) const {
+  const auto first = col.begin() + row_ptr[r], last = col.begin() + row_ptr[r + 1];
+  const auto at = std::lower_bound(first, last, row_start + r);
+  ISPH_VERIFY(at != last && *at == row_start + r, "row " << row_start + r << " has no diagonal entry");
+  return static_cast<PetscInt>(at - col.begin());
+}
 
 template <int Dim>
 double lattice_row_scale(const Kernel<Dim>& kernel, double dx) {
@@ -110,7 +146,8 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
   // Rows that are Dirichlet rows or hold a Dirichlet neighbour: they fix the pressure level of their set.
   std::vector<char> anchored(n_rows, 0);
 
-  // Pass 2: values.
+  // Pass 2: values, then each row sorted by column (row_end: where it ends after duplicates were summed).
+  std::vector<PetscInt> row_end(n_rows);
 #pragma omp parallel for schedule(static)
   for (PetscInt r = 0; r < n_rows; ++r) {
     const std::int32_t i = sys.particle[r];
@@ -175,7 +212,23 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
     sys.col[diag_at] = sys.row_of[i];
     sys.val[diag_at] = diag;
     sys.rhs[r] = b;
+    row_end[r] = sort_row(sys.row_ptr[r], sys.row_ptr[r + 1], sys.col, sys.val);
   }
+  // Close the gaps that summed duplicates left (periodic boxes shorter than two supports only).
+  PetscInt to = 0;
+  for (PetscInt r = 0; r < n_rows; ++r) {
+    const PetscInt from = sys.row_ptr[r];
+    if (to != from)
+      for (PetscInt k = from; k < row_end[r]; ++k) {
+        sys.col[to + k - from] = sys.col[k];
+        sys.val[to + k - from] = sys.val[k];
+      }
+    sys.row_ptr[r] = to;
+    to += row_end[r] - from;
+  }
+  sys.row_ptr[n_rows] = to;
+  sys.col.resize(to);
+  sys.val.resize(to);
 
   // Connected sets of rows without a Dirichlet row, over all ranks: remove their mean source, pin their first row.
   pin_floating_sets(s, anchored, sys);

@@ -48,8 +48,12 @@
 
 namespace isph {
 
-/// The assembled local rows of the PPE in compressed-row form with global column numbers.
+/// The assembled local rows of the PPE in compressed-row form with global column numbers, each row's columns in
+/// increasing order without repeats (the layout of PETSc's AIJ, which the pressure solver hands its arrays to).
 struct PpeSystem {
+  /// Index into col/val of local row r's diagonal entry.
+  PetscInt diagonal(PetscInt r) const;
+
   PetscInt n_local = 0;  ///< rows owned by this process
   PetscInt n_global = 0;
   PetscInt row_start = 0;  ///< global number of the first local row

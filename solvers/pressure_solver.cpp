@@ -188,13 +188,19 @@ void PressureSolver::configure(const Case::PressureSolver& options, int dimensio
   if (pc_type && std::string(pc_type) == PCHYPRE) ISPH_PETSC(PCHYPREGetType(pc, &hypre_type));
   if (!hypre_type || std::string(hypre_type) != "boomeramg")
     for (const auto& name : injected) ISPH_PETSC(PetscOptionsClearValue(nullptr, name.c_str()));
-  // -ppe_assembly rows|coo: how the matrix is handed to PETSc (docs/benchmarks.md measures both).
-  char assembly[16] = "rows";
+  // -ppe_assembly arrays|rows|coo: how the matrix is handed to PETSc (docs/benchmarks.md measures them).
+  char assembly[16] = "arrays";
   PetscBool set = PETSC_FALSE;
   ISPH_PETSC(PetscOptionsGetString(nullptr, "ppe_", "-assembly", assembly, sizeof assembly, &set));
   const std::string a(assembly);
-  if (a != "rows" && a != "coo") throw InputError("PETSc option -ppe_assembly " + shown(a) + ": expected rows or coo");
-  use_coo_ = a == "coo";
+  if (a == "arrays")
+    assembly_ = Assembly::arrays;
+  else if (a == "rows")
+    assembly_ = Assembly::rows;
+  else if (a == "coo")
+    assembly_ = Assembly::coo;
+  else
+    throw InputError("PETSc option -ppe_assembly " + shown(a) + ": expected arrays, rows or coo");
 }
 
 void PressureSolver::set_up_on_small_system() {
@@ -277,9 +283,58 @@ void PressureSolver::build_matrix_coo(const PpeSystem& sys) {
   ISPH_PETSC(MatSetValuesCOO(a_, sys.val.data(), INSERT_VALUES));
 }
 
+void PressureSolver::build_matrix_from_arrays(const PpeSystem& sys) {
+  // The assembled rows are already PETSc's AIJ layout (sorted columns, no repeats: ppe_assembly.hpp). On one
+  // process the matrix is made on isph's own arrays, without a copy: the matrix held once less at the peak of a
+  // step, the BoomerAMG setup (docs/parallel.md, memory), and no per-entry search as MatSetValues() makes. On
+  // several, PETSc's MPIAIJ keeps the columns of this process's diagonal block (local numbers) apart from the
+  // rest (global numbers, which its assembly compresses in place): the rows are split into those two here, and
+  // PETSc uses the split arrays, again without a copy of its own. The arrays must outlive the matrix; the
+  // previous step's matrix, which the KSP still references until KSPSetOperators(), is never applied after its
+  // arrays were overwritten by the next assembly.
+  if (a_) ISPH_PETSC(MatDestroy(&a_));
+  // PETSc takes non-const pointers; it does not write to the arrays of a sequential matrix.
+  auto* row_ptr = const_cast<PetscInt*>(sys.row_ptr.data());
+  auto* col = const_cast<PetscInt*>(sys.col.data());
+  auto* val = const_cast<PetscScalar*>(sys.val.data());
+  PetscMPIInt size = 1;
+  MPI_Comm_size(comm_, &size);
+  if (size == 1) {
+    ISPH_PETSC(MatCreateSeqAIJWithArrays(comm_, sys.n_local, sys.n_local, row_ptr, col, val, &a_));
+    return;
+  }
+  const PetscInt lo = sys.row_start, hi = sys.row_start + sys.n_local;
+  diag_ptr_.assign(1, 0);
+  off_ptr_.assign(1, 0);
+  diag_col_.clear();
+  diag_val_.clear();
+  off_col_.clear();
+  off_val_.clear();
+  for (PetscInt r = 0; r < sys.n_local; ++r) {
+    for (PetscInt k = sys.row_ptr[r]; k < sys.row_ptr[r + 1]; ++k) {
+      if (sys.col[k] >= lo && sys.col[k] < hi) {
+        diag_col_.push_back(sys.col[k] - lo);
+        diag_val_.push_back(sys.val[k]);
+      } else {
+        off_col_.push_back(sys.col[k]);
+        off_val_.push_back(sys.val[k]);
+      }
+    }
+    diag_ptr_.push_back(static_cast<PetscInt>(diag_col_.size()));
+    off_ptr_.push_back(static_cast<PetscInt>(off_col_.size()));
+  }
+  ISPH_PETSC(MatCreateMPIAIJWithSplitArrays(comm_, sys.n_local, sys.n_local, sys.n_global, sys.n_global,
+                                            diag_ptr_.data(), diag_col_.data(), diag_val_.data(), off_ptr_.data(),
+                                            off_col_.data(), off_val_.data(), &a_));
+}
+
 void PressureSolver::build_matrix(const PpeSystem& sys) {
-  if (use_coo_) {
+  if (assembly_ == Assembly::coo) {
     build_matrix_coo(sys);
+    return;
+  }
+  if (assembly_ == Assembly::arrays) {
+    build_matrix_from_arrays(sys);
     return;
   }
   // Exact preallocation: count each row's columns inside and outside this process's diagonal block.

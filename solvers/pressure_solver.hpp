@@ -5,7 +5,9 @@
 // -ppe_ksp_* and -ppe_pc_* option on the command line wins.
 //
 // The matrix is rebuilt every step (particles move, so its pattern changes) as a PETSc AIJ matrix on
-// PETSC_COMM_WORLD with global row numbers, preallocated exactly from the row lengths of the assembled system.
+// PETSC_COMM_WORLD with global row numbers, made on the assembled system's own arrays (-ppe_assembly arrays, the
+// default: no copy on one process, a split into the diagonal and off-diagonal blocks on several) or, for
+// comparison, filled row by row into an exactly preallocated matrix (rows) or from coordinates (coo).
 // The previous step's pressure is the initial guess. A solve that does not converge is an error.
 //
 // The BoomerAMG hierarchy is reused for up to `pressure_solver.reuse_preconditioner` solves and rebuilt at the
@@ -59,6 +61,7 @@ class PressureSolver {
   void set_up_on_small_system();
   void build_matrix(const PpeSystem& sys);
   void build_matrix_coo(const PpeSystem& sys);
+  void build_matrix_from_arrays(const PpeSystem& sys);
   void resize_vectors(const PpeSystem& sys);
   /// ISPH_VERIFY the sizes and column range of what is handed to PETSc.
   void check_system(const PpeSystem& sys, const std::vector<PetscScalar>& p) const;
@@ -73,9 +76,14 @@ class PressureSolver {
   ::Mat a_ = nullptr;  // PETSc types, not isph::Mat/Vec
   ::Vec b_ = nullptr, x_ = nullptr;
   PetscInt n_local_ = -1, n_global_ = -1;
-  int reuse_steps_;       ///< pressure_solver.reuse_preconditioner
-  bool use_coo_ = false;  ///< -ppe_assembly coo
+  int reuse_steps_;  ///< pressure_solver.reuse_preconditioner
+  enum class Assembly { arrays, rows, coo };
+  Assembly assembly_ = Assembly::arrays;  ///< -ppe_assembly
   std::vector<PetscInt> coo_rows_, coo_cols_;
+  /// Several processes, -ppe_assembly arrays: the rows split into this process's diagonal block (local column
+  /// numbers) and the rest (global), which the matrix is made on.
+  std::vector<PetscInt> diag_ptr_, diag_col_, off_ptr_, off_col_;
+  std::vector<PetscScalar> diag_val_, off_val_;
   bool set_up_ = false;                   ///< a hierarchy exists for the current unknowns
   std::int64_t numbering_at_setup_ = -1;  ///< PpeSystem::numbering when the hierarchy was built
   int solves_since_setup_ = 0;

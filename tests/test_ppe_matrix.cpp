@@ -165,8 +165,10 @@ void check_matrix_structure(const char* text) {
     for (PetscInt k = sys.row_ptr[r]; k < sys.row_ptr[r + 1]; ++k) {
       REQUIRE(sys.col[k] >= 0);
       REQUIRE(sys.col[k] < sys.n_global);
-      // No column twice in a row (no periodic images here).
+      // No column twice in a row, and columns in increasing order: PETSc's AIJ layout, which the pressure solver
+      // makes its matrix on without a copy (ppe_assembly.hpp).
       REQUIRE(entry.emplace(std::make_pair(r, sys.col[k]), sys.val[k]).second);
+      if (k > sys.row_ptr[r]) REQUIRE(sys.col[k] > sys.col[k - 1]);
     }
 
   int n_surface = 0, n_plain = 0, n_next_to_surface = 0, n_wall = 0, asymmetric = 0, bad_sign = 0, bad_row_sum = 0,
@@ -288,13 +290,17 @@ void check_hydrostatic_solution(const char* text) {
   // u* = dt g for fluid and walls alike: no divergence, so the pressure is driven by the surface values, the wall
   // rows' hydrostatic continuation and the free-surface consistency term m_i . G alone.
   const auto sys = assemble(s, make_u_star(s, false));
+  // Each way of handing the matrix to PETSc (-ppe_assembly) must give the same matrix, hence the same answer.
+  const char* assembly = GENERATE("arrays", "rows", "coo");
+  REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_assembly", assembly) == 0);
   isph::Case::PressureSolver options;
   options.rtol = 1e-12;
   options.max_iterations = 500;
   isph::PressureSolver solver(PETSC_COMM_WORLD, options);
+  REQUIRE(PetscOptionsClearValue(nullptr, "-ppe_assembly") == 0);
   std::vector<PetscScalar> pressure(sys.n_local, 0.0);
   const auto result = solver.solve(sys, pressure);
-  INFO("dimension " << Dim << ", solver " << solver.description() << ", reason "
+  INFO("dimension " << Dim << ", assembly " << assembly << ", solver " << solver.description() << ", reason "
                     << isph::converged_reason_name(result.reason) << ", residual " << result.residual);
   REQUIRE(result.reason > 0);
 
@@ -317,9 +323,9 @@ void check_hydrostatic_solution(const char* text) {
     worst = std::max(worst, std::abs(pressure[r] - expected));
   }
   std::printf(
-      "dimension %d: hydrostatic PPE solution, max |p - rho0 g (eta - y)| = %.3e Pa (%.1e of the bottom "
-      "pressure %.1f Pa), fluid and wall rows\n",
-      Dim, worst, worst / p_bottom, p_bottom);
+      "dimension %d, -ppe_assembly %s: hydrostatic PPE solution, max |p - rho0 g (eta - y)| = %.3e Pa (%.1e of "
+      "the bottom pressure %.1f Pa), fluid and wall rows\n",
+      Dim, assembly, worst, worst / p_bottom, p_bottom);
   // The linear hydrostatic field satisfies every row exactly: surface rows p = rho0 g depth on the top row;
   // interior rows because m_i . G is exactly what the missing neighbours above a cut support would contribute;
   // wall rows because Adami's extrapolation with the normal gradient and the fluid's own gradient along the wall

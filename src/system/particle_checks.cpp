@@ -17,8 +17,10 @@ std::int64_t check_particles(ParticleSystem<Dim>& s, bool delete_outside, std::i
   for (std::size_t i = 0; i < s.n_owned() && problem.empty(); ++i) {
     const bool finite = p.position[i].allFinite() && p.velocity[i].allFinite() && std::isfinite(p.pressure[i]) &&
                         std::isfinite(p.density[i]);
-    std::ostringstream msg;
     if (!finite) {
+      // The message stream is made only for the particle that failed: a stream per particle and step cost 4% of
+      // a whole run (its locale set-up).
+      std::ostringstream msg;
       msg << "particle id " << p.id[i] << " has a non-finite field (position " << p.position[i].transpose()
           << ", velocity " << p.velocity[i].transpose() << ", pressure " << p.pressure[i] << ")";
       problem = msg.str();
@@ -29,6 +31,7 @@ std::int64_t check_particles(ParticleSystem<Dim>& s, bool delete_outside, std::i
         ++n_outside;
         continue;
       }
+      std::ostringstream msg;
       msg << "particle id " << p.id[i] << " left the domain at (" << p.position[i].transpose() << "); domain is ("
           << s.domain.lo.transpose() << ") - (" << s.domain.hi.transpose()
           << ") (set domain.outside: delete to remove such particles and go on)";
