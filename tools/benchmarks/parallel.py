@@ -48,6 +48,8 @@ def measure(bench, target, ranks, case=None, dx=None, dt=None, tag=None):
         dx = spacing_for(target)
         dt = fixed_dt(dx, FRONT_SPEED)
         tag = f"mpi_n{target}_r{ranks}"
+    if getattr(bench, "round", 0) > 0:
+        tag += f"_round{bench.round}"
     log(f"{tag}: {ranks} rank(s), dx = {dx:.6g} m, dt = {dt:.4g} s: warm-up run ({a.warmup} steps)")
     extra = {} if case is None else {"case": case}
     run_a = bench.isph_run(tag + "_warm", dx, dt, a.warmup, 1, list(a.petsc), ranks=ranks, **extra)
@@ -148,23 +150,51 @@ def ceiling(bench, target, copies, alone):
     return rec
 
 
+def best_of_rounds(bench, configs):
+    """Measure every configuration (a list of (key, thunk)) in --repeat rounds, each round in the reverse order of
+    the last, and keep for each the record of its fastest round, with every round's seconds per step in
+    `seconds_per_step_rounds`. This VM's speed drifts by up to a third over minutes (docs/benchmarks.md, Method):
+    alternating the order spreads a slow spell over all configurations, and the fastest round of each is the one
+    least disturbed by it, so ratios of the minima compare the code, not the moment."""
+    a = bench.args
+    records = {key: [] for key, _ in configs}
+    order = list(configs)
+    for k in range(a.repeat):
+        bench.round = k
+        if a.repeat > 1:
+            log(f"round {k + 1} of {a.repeat}")
+        for key, thunk in order:
+            records[key].append(thunk())
+        order.reverse()
+    bench.round = 0
+    best = {}
+    for key, recs in records.items():
+        rec = dict(min(recs, key=lambda r: r["seconds_per_step"]))
+        rec["seconds_per_step_rounds"] = [r["seconds_per_step"] for r in recs]
+        best[key] = rec
+    return best
+
+
 def run(bench):
     a = bench.args
     started = now()
     load_before = os.getloadavg()
-    strong = [measure(bench, a.parallel_size, r) for r in a.parallel_ranks]
-    # Weak scaling: the same number of particles per rank; 1 rank at size / R_max.
     r_max = max(a.parallel_ranks)
-    weak = []
+    configs = [(("strong", r), lambda r=r: measure(bench, a.parallel_size, r)) for r in a.parallel_ranks]
+    # Weak scaling: the same number of particles per rank; 1 rank at size / R_max.
     if r_max > 1:
-        weak = [measure(bench, a.parallel_size // r_max, 1), next(s for s in strong if s["ranks"] == r_max)]
+        configs.append((("weak", 1), lambda: measure(bench, a.parallel_size // r_max, 1)))
     # 3D, for the projection to 1e8 particles (docs/parallel.md): the 3D dam break at dx = 20 mm (~200k particles),
     # dt from the same front-speed rule with the column's height 0.55 m.
-    three_d = []
     if not a.no_parallel_3d:
         dx3 = 0.02
         dt3 = fixed_dt(dx3, FRONT_SPEED_3D)
-        three_d = [measure(bench, None, r, case=CASE_3D, dx=dx3, dt=dt3, tag=f"mpi_3d_r{r}") for r in a.parallel_ranks]
+        configs += [(("3d", r), lambda r=r: measure(bench, None, r, case=CASE_3D, dx=dx3, dt=dt3, tag=f"mpi_3d_r{r}"))
+                    for r in a.parallel_ranks]
+    best = best_of_rounds(bench, configs)
+    strong = [best[("strong", r)] for r in a.parallel_ranks]
+    weak = [best[("weak", 1)], best[("strong", r_max)]] if r_max > 1 else []
+    three_d = [best[("3d", r)] for r in a.parallel_ranks] if not a.no_parallel_3d else []
     classics = [] if a.no_parallel_classic else [classic(bench, r) for r in a.parallel_ranks]
     alone = next((s for s in strong if s["ranks"] == 1), None)
     ceilings = [ceiling(bench, a.parallel_size, r, alone) for r in a.parallel_ranks if r > 1 and alone]
@@ -172,6 +202,7 @@ def run(bench):
         "started": started,
         "finished": now(),
         "command": " ".join(["tools/bench"] + sys.argv[1:]),
+        "repeat": a.repeat,
         "loadavg_before": load_before,
         "loadavg_after": os.getloadavg(),
         "machine": machine_info(),

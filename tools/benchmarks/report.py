@@ -604,6 +604,13 @@ def _scaling_tables(w, runs):
           f"{r['imbalance_mean']:.3f} ({r['imbalance_max']:.3f}) | {r['rebalances']} | "
           f"{r['peak_rss_bytes_largest_rank'] / 2**20:.0f} | {r['other_load_cores']:.2f}{mark} |")
     w("")
+    rounds = [r for r in runs if len(r.get("seconds_per_step_rounds", [])) > 1]
+    if rounds:
+        w(f"Each row is the fastest of {len(rounds[0]['seconds_per_step_rounds'])} rounds, the configurations "
+          "alternated in order from round to round (seconds per step of every round: " +
+          "; ".join(f"{r['ranks']} rank(s) " + " / ".join(f"{x:.3f}" for x in r["seconds_per_step_rounds"])
+                    for r in rounds) + "); the stages are those of the fastest round.")
+        w("")
     w("Stage seconds per step on each rank (the spread between ranks is the imbalance of that stage):")
     w("")
     stages = [s for s in STAGES if any(s in r["stage_seconds_per_step_per_rank"] for r in runs)]

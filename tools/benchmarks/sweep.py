@@ -398,6 +398,9 @@ def parse_args():
     p.add_argument("--parallel-ranks", default="1,2", help="rank counts of the parallel runs (default 1,2)")
     p.add_argument("--no-parallel-classic", action="store_true", help="leave the classic run out of --parallel")
     p.add_argument("--no-parallel-3d", action="store_true", help="leave the 3D dam break out of --parallel")
+    p.add_argument("--repeat", type=int, default=3,
+                   help="rounds of the strong, weak and 3D runs of --parallel, alternating their order; the fastest "
+                        "round of each is reported (default 3)")
     p.add_argument("--sizes", help="comma-separated target particle counts (default 10000,40000,160000,640000)")
     p.add_argument("--no-big", dest="big", action="store_false", help="do not add the 1M size in a full run")
     p.add_argument("--warmup", type=int, default=5, help="warm-up steps W (default 5)")
@@ -431,8 +434,8 @@ def parse_args():
                      list(SPACINGS_3D[:1] if a.quick else SPACINGS_3D))
     if a.only_3d and a.no_3d:
         p.error("--only-3d and --no-3d exclude each other")
-    if a.warmup < 1 or a.steps < 1:
-        p.error("--warmup and --steps must be at least 1")
+    if a.warmup < 1 or a.steps < 1 or a.repeat < 1:
+        p.error("--warmup, --steps and --repeat must be at least 1")
     return a
 
 
