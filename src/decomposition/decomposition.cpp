@@ -335,92 +335,94 @@ void OwnerTable<Dim>::build(const Decomposition<Dim>& d, const Particles<Dim>& p
   near_.clear();
   me_ = -1;
   if (!active_ || p.n_owned() == 0) return;
+  const std::size_t n = p.n_owned();
+  cells_.resize(n);
   lo_.fill(std::numeric_limits<int>::max());
   hi_.fill(std::numeric_limits<int>::min());
-  for (std::size_t i = 0; i < p.n_owned(); ++i) {
-    const Cell c = d.cell_of(p.position[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    cells_[i] = d.cell_of(p.position[i]);
     for (int a = 0; a < Dim; ++a) {
-      lo_[a] = std::min(lo_[a], c[a]);
-      hi_[a] = std::max(hi_[a], c[a]);
+      lo_[a] = std::min(lo_[a], cells_[i][a]);
+      hi_[a] = std::max(hi_[a], cells_[i][a]);
     }
   }
-  // Owners over the box widened by two: -1 where no cell exists (beyond a non-periodic face); across a periodic
-  // face, the owner of the wrapped cell.
-  std::array<int, Dim> extent2;
-  std::size_t volume2 = 1, volume1 = 1;
+  std::size_t volume0 = 1, volume1 = 1, volume2 = 1;
   for (int a = 0; a < Dim; ++a) {
-    extent2[a] = hi_[a] - lo_[a] + 5;
-    volume2 *= static_cast<std::size_t>(extent2[a]);
-    volume1 *= static_cast<std::size_t>(extent2[a] - 2);
+    const auto extent = static_cast<std::size_t>(hi_[a] - lo_[a] + 1);
+    volume0 *= extent;
+    volume1 *= extent + 2;
+    volume2 *= extent + 4;
   }
-  std::vector<int> owner_bit(volume2, -1);
-  {
-    Cell u = lo_;
-    for (int a = 0; a < Dim; ++a) u[a] -= 2;
-    for (std::size_t k = 0; k < volume2; ++k) {
-      Cell w = u;
-      bool exists = true;
-      for (int a = 0; a < Dim; ++a) {
-        if (d.periodic(a)) {
-          w[a] -= floor_div(w[a], d.n_cells(a)) * d.n_cells(a);
-        } else {
-          exists &= w[a] >= 0 && w[a] < d.n_cells(a);
-        }
-      }
-      if (exists) {
-        const int r = d.owner_of_cell(w);
-        auto it = std::find(ranks_.begin(), ranks_.end(), r);
-        if (it == ranks_.end()) {
-          ranks_.push_back(r);
-          it = ranks_.end() - 1;
-        }
-        owner_bit[k] = static_cast<int>(it - ranks_.begin());
-      }
-      for (int a = 0; a < Dim; ++a) {
-        if (++u[a] <= hi_[a] + 2) break;
-        u[a] = lo_[a] - 2;
+  // The occupied cells, each once. The box of a rank's cells can be far larger than the cells themselves (a rank
+  // whose share includes a tank's walls spans the whole tank: at 640k particles on 2 ranks, 36 ms per update when
+  // every cell of the box was tabulated), so only what near() and targets() read of the occupied cells is computed.
+  own_.assign(volume0, 0);  // first as "occupied"; the owner test below overwrites it
+  occupied_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    char& seen = own_[index(cells_[i], 0)];
+    if (!seen) occupied_.push_back(cells_[i]);
+    seen = 1;
+  }
+  // The owner (as an index into ranks_) of every cell within two cells of an occupied one, each computed once:
+  // -1 where no cell exists (beyond a non-periodic face); across a periodic face, the owner of the wrapped cell.
+  constexpr int unknown = -2;
+  owner_bit_.assign(volume2, unknown);
+  const auto owner_bit = [&](const Cell& v) {
+    int& bit = owner_bit_[index(v, 2)];
+    if (bit != unknown) return bit;
+    Cell w = v;
+    bool exists = true;
+    for (int a = 0; a < Dim; ++a) {
+      if (d.periodic(a)) {
+        w[a] -= floor_div(w[a], d.n_cells(a)) * d.n_cells(a);
+      } else {
+        exists &= w[a] >= 0 && w[a] < d.n_cells(a);
       }
     }
-  }
-  for (std::size_t k = 0; k < ranks_.size(); ++k)
-    if (ranks_[k] == d.comm().rank()) me_ = static_cast<int>(k);
-  // own() over the box itself.
-  std::size_t volume0 = 1;
-  for (int a = 0; a < Dim; ++a) volume0 *= static_cast<std::size_t>(hi_[a] - lo_[a] + 1);
-  own_.assign(volume0, 0);
-  {
-    Cell u = lo_;
-    for (std::size_t k = 0; k < volume0; ++k) {
-      own_[k] = me_ >= 0 && owner_bit[index(u, 2)] == me_;
-      for (int a = 0; a < Dim; ++a) {
-        if (++u[a] <= hi_[a]) break;
-        u[a] = lo_[a];
+    bit = -1;
+    if (exists) {
+      const int r = d.owner_of_cell(w);
+      auto it = std::find(ranks_.begin(), ranks_.end(), r);
+      if (it == ranks_.end()) {
+        ranks_.push_back(r);
+        it = ranks_.end() - 1;
       }
+      bit = static_cast<int>(it - ranks_.begin());
     }
-  }
-  words_ = (ranks_.size() + 63) / 64;
-  // near() over the box widened by one: the owners of the 3^Dim cells around each.
-  near_.assign(volume1 * words_, 0);
-  Cell u = lo_;
-  for (int a = 0; a < Dim; ++a) u[a] -= 1;
-  for (std::size_t k = 0; k < volume1; ++k) {
-    std::uint64_t* mask = near_.data() + k * words_;
+    return bit;
+  };
+  // Visit the (2 reach + 1)^Dim cells around c.
+  const auto around = [](const Cell& c, int reach, auto&& visit) {
     std::array<int, Dim> o;
-    o.fill(-1);
+    o.fill(-reach);
     while (true) {
       Cell v;
-      for (int a = 0; a < Dim; ++a) v[a] = u[a] + o[a];
-      const int bit = owner_bit[index(v, 2)];
-      if (bit >= 0) mask[bit / 64] |= std::uint64_t{1} << (bit % 64);
+      for (int a = 0; a < Dim; ++a) v[a] = c[a] + o[a];
+      visit(v);
       int a = 0;
-      while (a < Dim && ++o[a] > 1) o[a++] = -1;
+      while (a < Dim && ++o[a] > reach) o[a++] = -reach;
       if (a == Dim) break;
     }
-    for (int a = 0; a < Dim; ++a) {
-      if (++u[a] <= hi_[a] + 1) break;
-      u[a] = lo_[a] - 1;
-    }
-  }
+  };
+  for (const Cell& c : occupied_) around(c, 2, [&](const Cell& v) { owner_bit(v); });
+  for (std::size_t k = 0; k < ranks_.size(); ++k)
+    if (ranks_[k] == d.comm().rank()) me_ = static_cast<int>(k);
+  for (const Cell& c : occupied_) own_[index(c, 0)] = me_ >= 0 && owner_bit(c) == me_;
+  words_ = (ranks_.size() + 63) / 64;
+  // near() of every cell within one cell of an occupied one: the owners of the 3^Dim cells around each.
+  near_.assign(volume1 * words_, 0);
+  near_done_.assign(volume1, 0);
+  for (const Cell& c : occupied_)
+    around(c, 1, [&](const Cell& u) {
+      const std::size_t k = index(u, 1);
+      if (near_done_[k]) return;
+      near_done_[k] = 1;
+      std::uint64_t* mask = near_.data() + k * words_;
+      around(u, 1, [&](const Cell& v) {
+        const int bit = owner_bit(v);
+        if (bit >= 0) mask[bit / 64] |= std::uint64_t{1} << (bit % 64);
+      });
+    });
 }
 
 template <int Dim>

@@ -151,8 +151,9 @@ class Decomposition {
 ///               u back into the domain. Every particle within a support of a particle in u lies in a cell adjacent
 ///               to u, so each rank receives every particle (or periodic image) that can neighbour one of its own.
 ///
-/// The table covers the bounding box of the given cells, widened by two cells (the owners one and two cells away
-/// are what near() and targets() need): a Hilbert index per cell of that box, not per particle.
+/// The table is indexed over the bounding box of the given cells, widened by two cells (the owners one and two
+/// cells away are what near() and targets() need), but filled only around the occupied cells: a Hilbert index per
+/// cell within two cells of a particle, not per particle and not per cell of the box.
 template <int Dim>
 class OwnerTable {
  public:
@@ -181,7 +182,11 @@ class OwnerTable {
   int me_ = -1;                      ///< this rank's bit, -1 if it owns nothing nearby
   std::size_t words_ = 1;            ///< 64-bit words per mask
   std::vector<std::uint64_t> near_;  ///< near() mask of every cell of the box widened by one
-  std::vector<char> own_;            ///< whether this rank owns each cell of the box itself
+  std::vector<char> own_;            ///< whether this rank owns each occupied cell of the box itself
+  // Scratch of build(), kept so that its storage is reused from one neighbour update to the next.
+  std::vector<Cell> cells_, occupied_;  ///< the cell of every particle; the occupied cells, each once
+  std::vector<int> owner_bit_;          ///< owners over the box widened by two (-2: not computed, -1: no cell)
+  std::vector<char> near_done_;         ///< near_ computed, over the box widened by one
 };
 
 }  // namespace isph

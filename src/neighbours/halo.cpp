@@ -17,7 +17,6 @@ constexpr int halo_tag = 7301;
 template <int Dim>
 void Halo<Dim>::build(Particles<Dim>& p, const Decomposition<Dim>& d, const OwnerTable<Dim>& table) {
   using Cell = typename Decomposition<Dim>::Cell;
-  using Target = typename Decomposition<Dim>::Target;
   p.remove_ghosts();
   comm_ = d.comm();
   const int me = comm_.rank(), n_ranks = comm_.size();
@@ -36,14 +35,11 @@ void Halo<Dim>::build(Particles<Dim>& p, const Decomposition<Dim>& d, const Owne
 
   // The targets of each particle, computed once per distinct partition cell (they depend only on the cell): a table
   // of the cells over the bounding box of the particles' cells.
-  struct Export {
-    int rank;
-    std::int32_t index;
-    Target target;
-  };
-  std::vector<Export> exports;
+  std::vector<Export>& exports = scratch_.exports;
+  exports.clear();
   if (n > 0 && table.active()) {
-    std::vector<Cell> cells(n);
+    std::vector<Cell>& cells = scratch_.cells;
+    cells.resize(n);
     Cell lo, hi;
     lo.fill(std::numeric_limits<int>::max());
     hi.fill(std::numeric_limits<int>::min());
@@ -56,8 +52,12 @@ void Halo<Dim>::build(Particles<Dim>& p, const Decomposition<Dim>& d, const Owne
     }
     std::size_t volume = 1;
     for (int a = 0; a < Dim; ++a) volume *= static_cast<std::size_t>(hi[a] - lo[a] + 1);
-    std::vector<std::int32_t> first(volume, -1), count(volume, 0);
-    std::vector<Target> pool;
+    std::vector<std::int32_t>& first = scratch_.first;
+    std::vector<std::int32_t>& count = scratch_.count;
+    auto& pool = scratch_.pool;
+    first.assign(volume, -1);
+    count.assign(volume, 0);
+    pool.clear();
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t cell = 0;
       for (int a = Dim - 1; a >= 0; --a) cell = cell * (hi[a] - lo[a] + 1) + (cells[i][a] - lo[a]);
@@ -74,7 +74,8 @@ void Halo<Dim>::build(Particles<Dim>& p, const Decomposition<Dim>& d, const Owne
   std::vector<std::size_t> per_rank(n_ranks + 1, 0);
   for (const Export& e : exports) ++per_rank[e.rank + 1];
   for (int q = 0; q < n_ranks; ++q) per_rank[q + 1] += per_rank[q];
-  std::vector<Export> sorted(exports.size());
+  std::vector<Export>& sorted = scratch_.sorted;
+  sorted.resize(exports.size());
   {
     std::vector<std::size_t> fill(per_rank.begin(), per_rank.end() - 1);
     for (const Export& e : exports) sorted[fill[e.rank]++] = e;

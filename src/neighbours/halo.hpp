@@ -90,6 +90,19 @@ class Halo {
   std::vector<std::int32_t> source_;
   std::size_t peers_ = 0;
   mutable std::vector<char> buffer_;
+  // Scratch of build(), kept so that its storage is reused from one neighbour update to the next (allocated
+  // afresh, its pages faulted in again at every update: 3% of a 2-rank step at 640k particles).
+  struct Export {
+    int rank;
+    std::int32_t index;
+    typename Decomposition<Dim>::Target target;
+  };
+  struct Scratch {
+    std::vector<typename Decomposition<Dim>::Cell> cells;
+    std::vector<std::int32_t> first, count;
+    std::vector<typename Decomposition<Dim>::Target> pool;
+    std::vector<Export> exports, sorted;
+  } scratch_;
 };
 
 }  // namespace isph
