@@ -142,6 +142,7 @@ def ceiling(bench, target, copies, alone):
     mean = sum(each) / len(each)
     rec = {"copies": copies, "target": target, "seconds_per_step_each": each,
            "seconds_per_step_alone": alone["seconds_per_step"],
+           "seconds_per_step_alone_rounds": alone.get("seconds_per_step_rounds", [alone["seconds_per_step"]]),
            "slowdown": mean / alone["seconds_per_step"],
            "ceiling_speedup": copies * alone["seconds_per_step"] / mean,
            "run_dirs": [os.path.relpath(run["dir"], ROOT) for run in runs]}

@@ -655,7 +655,14 @@ def _parallel(w, par):
           f"between them, nothing shared but the machine) take {each} s per step each, against "
           f"{c['seconds_per_step_alone']:.3f} s for the 1-rank run alone: {c['slowdown']:.2f} x its time, a ceiling "
           f"of {c['ceiling_speedup']:.2f} x for {c['copies']} ranks.")
-        if c["slowdown"] > 1.05:
+        alone_rounds = c.get("seconds_per_step_alone_rounds", [c["seconds_per_step_alone"]])
+        spread = max(alone_rounds) / min(alone_rounds)
+        if len(alone_rounds) > 1 and c["slowdown"] <= spread:
+            w(f"The copies ran once, the 1-rank run alone is the fastest of {len(alone_rounds)} rounds, and those "
+              f"rounds alone spread by {spread:.2f} x ({' / '.join(f'{x:.3f}' for x in alone_rounds)} s): a slowdown "
+              "within that spread is this VM's variation, not evidence of contention. The quiet single-round "
+              "measurement of the same ceiling is in docs/parallel.md.")
+        elif c["slowdown"] > 1.05:
             w("The processes compete for memory bandwidth and the last-level cache, which the sparse matrix-vector "
               "products of AMG and the neighbour sums are bound by: no partition or communication scheme can beat "
               "that ceiling here.")
