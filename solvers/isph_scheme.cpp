@@ -112,8 +112,7 @@ template <int Dim>
 void IsphScheme<Dim>::compute_ppe_sources(double dt) {
   const auto& p = s_.particles;
   const auto n = static_cast<std::int64_t>(s_.n_owned());
-  ppe_input_.wall_acceleration = motion_.acceleration;
-  ppe_input_.wall_normal = motion_.normal;
+  ppe_input_.wall_motion = &motion_;
   ppe_input_.dirichlet.assign(n, 0.0);
   ppe_input_.source.assign(n, 0.0);
   const double depth = case_.free_surface.surface_offset * s_.dx;

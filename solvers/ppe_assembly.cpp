@@ -125,6 +125,10 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
   // A row's unknown is a Dirichlet value when the particle is a fluid particle on the free surface.
   const auto is_surface = [&](std::int32_t j) { return is_fluid(p.kind[j]) && p.free_surface[j]; };
   const auto is_unknown = [&](std::int32_t j) { return !is_surface(j) && sys.row_of[j] >= 0; };
+  ISPH_VERIFY(in.wall_motion && in.wall_motion->acceleration.size() >= s.n_owned() &&
+                  in.wall_motion->normal.size() >= s.n_owned(),
+              "the PPE assembly needs the wall motion of every owned particle");
+  const WallMotion<Dim>& wall = *in.wall_motion;
 
   // Pass 1: row lengths (the diagonal plus one entry per unknown neighbour; fluid neighbours only for walls).
   sys.row_ptr.assign(n_rows + 1, 0);
@@ -169,7 +173,7 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
         if (!is_fluid(p.kind[f])) continue;
         const double a = wall_scale * s.kernel.value((xi - p.position[f]).norm()) / weight;
         const Vec<Dim> gradient =
-            wall_pressure_gradient(rho0, s.gravity, in.wall_acceleration[i], in.wall_normal[i], p.pressure_gradient[f]);
+            wall_pressure_gradient(rho0, s.gravity, wall.acceleration[i], wall.normal[i], p.pressure_gradient[f]);
         b += a * gradient.dot(xi - p.position[f]);
         if (is_surface(f)) {
           b += a * in.dirichlet[f];

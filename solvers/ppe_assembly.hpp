@@ -43,6 +43,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "boundary/wall_boundary.hpp"
 #include "core/vec.hpp"
 #include "system/particle_system.hpp"
 
@@ -74,12 +75,13 @@ struct PpeSystem {
 /// What the scheme supplies besides the particles.
 template <int Dim>
 struct PpeInput {
-  std::vector<Vec<Dim>> u_star;             ///< intermediate velocity of every particle (walls: virtual u*)
-  std::vector<Vec<Dim>> wall_acceleration;  ///< every particle: the prescribed wall acceleration (fluid: unused)
-  std::vector<Vec<Dim>> wall_normal;        ///< every particle: the wall normal now (fluid: unused)
-  std::vector<double> dirichlet;            ///< every particle: the pressure of a surface particle's row
-  std::vector<double> source;               ///< owned particles: s_i, the density-invariance source (or 0)
-  double laplacian_scale = 1.0;             ///< 1/c, c the lattice factor of (1-8) (lattice_sums.hpp)
+  std::vector<Vec<Dim>> u_star;  ///< intermediate velocity of every particle (walls: virtual u*)
+  /// The walls' prescribed motion now: the acceleration and normal of every owned wall particle (read, not
+  /// copied: the scheme's own WallMotion).
+  const WallMotion<Dim>* wall_motion = nullptr;
+  std::vector<double> dirichlet;  ///< every particle: the pressure of a surface particle's row
+  std::vector<double> source;     ///< owned particles: s_i, the density-invariance source (or 0)
+  double laplacian_scale = 1.0;   ///< 1/c, c the lattice factor of (1-8) (lattice_sums.hpp)
 };
 
 /// Number the rows (owned fluid particles, then owned walls near the fluid) and fill `sys.row_of` for owned and

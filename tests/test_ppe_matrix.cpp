@@ -100,10 +100,12 @@ double surface_depth(const ParticleSystem<Dim>& s) {
 template <int Dim>
 PpeSystem assemble(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_star) {
   // Walls at rest with their geometric normals; surface particles carry rho0 g depth, the flat surface's value.
+  isph::WallMotion<Dim> walls;
+  walls.acceleration.assign(s.particles.size(), Vec<Dim>::Zero());
+  walls.normal = s.particles.wall_normal;
   isph::PpeInput<Dim> in;
   in.u_star = u_star;
-  in.wall_acceleration.assign(s.particles.size(), Vec<Dim>::Zero());
-  in.wall_normal = s.particles.wall_normal;
+  in.wall_motion = &walls;
   in.dirichlet.assign(s.particles.size(), s.rho0 * std::abs(s.gravity[Dim - 1]) * surface_depth(s));
   in.source.assign(s.n_owned(), 0.0);
   // The plain Laplacian (1-8), whose lattice values the checks below know (the scheme divides it by its lattice
