@@ -103,7 +103,15 @@ DECISIONS = {
                    "prediction (about 0.8 x) held. Not used when the user asks for CG (-ppe_ksp_type cg), which "
                    "needs a symmetric preconditioner.",
     "aggressive_fb": "Not taken in 2D: 0.65 x (prediction 0.65-0.7 x), but 17.2 iterations per solve (+54 %) at "
-                     "10k particles, and aggressive coarsening's iterations grow with N; taken in 3D (levers_3d).",
+                     "10k particles, and aggressive coarsening's iterations grow with N; taken in 3D (levers_3d). "
+                     "Measured again by hand (build 53fccbc, 1 rank, two rounds each): the classic dam break to "
+                     "t = 0.3 s 0.78 x the solve stage (11.5 -> 17.0 iterations), the 640k dam break over 25 steps "
+                     "0.79-0.81 x (5.9 -> 8.8 iterations), so the iterations grow by half at 25k and at 640k alike; "
+                     "but the whole classic dam break on 2 ranks only 0.95 x (195.8 against 205.4 s, 18.1 against "
+                     "12.3 iterations: each iteration costs messages there), and mpi_dam_break_np4 then fails its "
+                     "tolerance derived from the solver's (tests/integration/check_parallel.py: 6.5e-6 m against "
+                     "1.6e-6 m at t = 0.15 s; the first solve's 14 iterations make the derived factor 7.5 instead "
+                     "of 80). Still not the 2D default: -ppe_pc_hypre_boomeramg_agg_nl 1 is the user's lever.",
     "rtol1e-6": "Not taken: 0.85 x, and it changes the answer, not only the cost (with the earlier Falgout "
                 "settings the same rtol failed hydrostatic_10s_narrow: max speed 1.46e-3 sqrt(g H) against its "
                 "1e-3 limit).",
