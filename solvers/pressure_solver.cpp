@@ -269,8 +269,7 @@ void PressureSolver::resize_vectors(const PpeSystem& sys) {
 
 void PressureSolver::build_matrix_coo(const PpeSystem& sys) {
   // COO assembly (MatSetPreallocationCOO + MatSetValuesCOO): PETSc sorts the (row, column) pairs once per pattern
-  // and then scatters values without searching; duplicates (a particle and its periodic image) are summed. The
-  // pattern changes every step, so both calls are made every step.
+  // and then scatters values without searching. The pattern changes every step, so both calls are made every step.
   if (a_) ISPH_PETSC(MatDestroy(&a_));
   ISPH_PETSC(MatCreate(comm_, &a_));
   ISPH_PETSC(MatSetSizes(a_, sys.n_local, sys.n_local, sys.n_global, sys.n_global));
@@ -360,7 +359,6 @@ void PressureSolver::build_matrix(const PpeSystem& sys) {
   for (PetscInt r = 0; r < sys.n_local; ++r) {
     const PetscInt row = sys.row_start + r;
     const PetscInt n = sys.row_ptr[r + 1] - sys.row_ptr[r];
-    // ADD_VALUES: with a short periodic box a particle and its own periodic image can both be neighbours.
     ISPH_PETSC(
         MatSetValues(a_, 1, &row, n, sys.col.data() + sys.row_ptr[r], sys.val.data() + sys.row_ptr[r], ADD_VALUES));
   }
