@@ -55,8 +55,12 @@ probes:
   - {name: p6, position: [0.7635, 0.471, 0.161]}
   - {name: p7, position: [0.7235, 0.471, 0.161]}
   - {name: p8, position: [0.6835, 0.471, 0.161]}
+# The gauges read the top of the water standing on the floor (mode column): the jet thrown up by the obstacle
+# passes over H1, and the default reading (the highest surface on the line) reported that splash as the water
+# height (docs/dam_break_3d.md). h1_top is H1 read that way, for comparison.
 gauges:
-  - {name: h1, x: 0.496, y: 0.5}
-  - {name: h2, x: 0.992, y: 0.5}
-  - {name: h3, x: 1.488, y: 0.5}
-  - {name: h4, x: 2.638, y: 0.5}
+  - {name: h1, x: 0.496, y: 0.5, mode: column}
+  - {name: h2, x: 0.992, y: 0.5, mode: column}
+  - {name: h3, x: 1.488, y: 0.5, mode: column}
+  - {name: h4, x: 2.638, y: 0.5, mode: column}
+  - {name: h1_top, x: 0.496, y: 0.5, mode: top}

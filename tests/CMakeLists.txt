@@ -76,6 +76,7 @@ isph_register_test(test_operators_convergence TARGET test_operators LABELS conve
 isph_add_test(test_ppe_matrix SOURCES test_ppe_matrix.cpp LABELS unit)
 isph_add_test(test_free_surface SOURCES test_free_surface.cpp LABELS unit)
 isph_add_test(test_shifting SOURCES test_shifting.cpp LABELS unit)
+isph_add_test(test_wave_gauges SOURCES test_wave_gauges.cpp LABELS unit)
 isph_add_test(test_case_reader SOURCES test_case_reader.cpp LABELS unit)
 isph_add_test(test_case_keys SOURCES test_case_keys.cpp LABELS unit)
 isph_add_test(test_time_step SOURCES test_time_step.cpp LABELS unit)

@@ -398,6 +398,8 @@ TEST_CASE("hostile input: names are plain, and every echoed value is short", "[c
   CHECK_THAT(read_error(base_text + "probes:\n  - {name: \"p\\n1\", position: [0.1, 0.1]}\n"),
              Contains("key 'probes.0.name': 'p\\n1' is not a plain name"));
   CHECK_THAT(read_error(base_text + "gauges:\n  - {name: \"a,b\", x: 0.1}\n"), Contains("'a,b' is not a plain name"));
+  CHECK_THAT(read_error(base_text + "gauges:\n  - {name: g, x: 0.1, mode: lowest}\n"),
+             Contains("key 'gauges.0.mode': value 'lowest' is not one of: top, column"));
   CHECK_THAT(read_error(with_line(6, "  - {type: tank, group: \"a b\", min: [0, 0], max: [0.3, 0.3]}")),
              Contains("key 'geometry.0.group': 'a b' is not a plain name"));
   // A million-character value is echoed as 40 characters and its length.

@@ -41,6 +41,9 @@ struct Gauge {
   std::string name;
   double x = 0.0;  ///< horizontal position (2D); in 3D the gauge is at (x, y)
   double y = 0.0;
+  /// Which crossing of the surface the gauge reports (src/probes/wave_gauges.hpp): "top", the highest one
+  /// (airborne fluid included), or "column", the top of the water column standing on the bed.
+  std::string mode = "top";
   std::string group;  ///< empty: fixed in space; else the gauge moves (and tilts) with this wall group
   int line = 0;       ///< line in the case file, for messages
 };

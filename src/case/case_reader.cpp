@@ -190,6 +190,7 @@ void read_gauges(YamlMapReader& root, Case& c) {
     gauge.x = g.require_double("x");
     if (c.dimension == 3) gauge.y = g.require_double("y");
     gauge.group = g.get_string("group", "");
+    gauge.mode = g.get_choice("mode", "top", {"top", "column"});
     g.finish();
     c.gauges.push_back(gauge);
   }

@@ -161,6 +161,7 @@ std::string case_to_yaml(const Case& c) {
       e << YAML::Key << "x" << YAML::Value << g.x;
       if (c.dimension == 3) e << YAML::Key << "y" << YAML::Value << g.y;
       if (!g.group.empty()) e << YAML::Key << "group" << YAML::Value << g.group;
+      e << YAML::Key << "mode" << YAML::Value << g.mode;
       e << YAML::EndMap;
     }
     e << YAML::EndSeq;

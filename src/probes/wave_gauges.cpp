@@ -17,6 +17,7 @@ WaveGauges<Dim>::WaveGauges(const std::vector<Gauge>& gauges, const std::vector<
     for (std::size_t i = 0; i < groups.size(); ++i)
       if (groups[i].name == g.group) k = static_cast<int>(i);
     group_.push_back(k);
+    column_.push_back(g.mode == "column");
   }
 }
 
@@ -48,13 +49,23 @@ std::vector<double> WaveGauges<Dim>::sample(const ParticleSystem<Dim>& s, double
     }
     s.comm.sum_in_place(sums);
     for (std::size_t k = 0; k < n_samples; ++k) colour[k] = sums[2 * k] / std::max(1.0 - sums[2 * k + 1], 0.05);
-    for (std::size_t k = 1; k < n_samples; ++k) {
-      if (colour[k] >= 0.5 && colour[k - 1] < 0.5) {
-        const double z_k = hi - step * static_cast<double>(k);
-        const double fraction = (colour[k] - 0.5) / (colour[k] - colour[k - 1]);
-        values[g] = z_k + fraction * step;
-        break;
-      }
+    // Sample k lies at hi - k step, so k = 0 is the top of the line. A surface is a pair (k - 1, k) with the
+    // sample above dry and the one below wet; top mode takes the highest such pair, column mode the lowest one
+    // above the lowest wet sample (the water on the bed).
+    std::size_t surface = 0;  // index k of the wet sample of the chosen pair; 0: none found
+    if (column_[g]) {
+      std::size_t k = n_samples;
+      while (k > 0 && colour[k - 1] < 0.5) --k;   // up through dry samples to the bed's water
+      while (k > 1 && colour[k - 2] >= 0.5) --k;  // up through the water to its surface
+      if (k > 1) surface = k - 1;
+    } else {
+      for (std::size_t k = 1; k < n_samples && surface == 0; ++k)
+        if (colour[k] >= 0.5 && colour[k - 1] < 0.5) surface = k;
+    }
+    if (surface > 0) {
+      const double z_k = hi - step * static_cast<double>(surface);
+      const double fraction = (colour[surface] - 0.5) / (colour[surface] - colour[surface - 1]);
+      values[g] = z_k + fraction * step;
     }
   }
   return values;

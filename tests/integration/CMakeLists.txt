@@ -153,23 +153,15 @@ isph_validation_test(hydrostatic_10s_narrow hydrostatic cases/hydrostatic.yaml
                      CHECK_ARGS "0.5")
 
 # The standing wave in 3D (tests/integration/standing_wave_3d.yaml: the same tank, depth and initial surface,
-# uniform across a slice 6 dx wide between side walls) at dx = 0.04 m (25 particles per depth) for three linear
-# periods: the same check and 2% tolerance as standing_wave_coarse (the period at the wall gauge against
-# second-order theory).
-isph_validation_test(standing_wave_3d_coarse standing_wave tests/integration/standing_wave_3d.yaml)
-# DISABLED (shown by ctest as "Not Run (Disabled)"), not loosened: at this resolution the measured period depends on
-# the step sequence by several percent, so the check measures the step sequence, not the wave. Against second-order
-# theory: -0.72% with the earlier landing rule before frames, -2.61% with the present one (frames every 0.1 s),
-# +4.72% with frames every 0.5 s; a slice periodic across y instead of side walls gives +2.57% and +0.31% for the
-# same two frame intervals. In 2D at dx = 0.02 the same change moves the period by 0.4% (-1.90%, -1.49%). Measured
-# again with build 7848a76 (2026-12-16): +0.37% (frames every 0.1 s, as here), +3.28% (every 0.5 s: longer steps),
-# +0.65% (every 0.1 s, PPE rtol 1e-10). With the drift-kick-drift step (second order, 2026-12-16): +2.11%, +1.23%,
-# +2.13% for the same three runs: the spread between frame intervals fell from 2.9% to 0.9%, but the period at this
-# setting now fails the check, so the step sequence was not the only cause. Four steps per 0.07 s of wave (dt about
-# 0.017 s, 25 particles per depth) resolve the time well; the next suspect is the resolution across the 6 dx slice.
-# With `shifting.free_surface: none` (build 47fd6ab, one run): +1.58% (the default: +2.11% again), odd-mode decay
-# -0.024 1/s against +0.090; not enabled with that setting, since the test checks the default scheme.
-set_tests_properties(standing_wave_3d_coarse PROPERTIES DISABLED TRUE)
+# uniform across a slice 6 dx wide between side walls) at dx = 0.02 m (50 particles per depth, as
+# standing_wave_coarse) for three linear periods: the same check and 2% tolerance as standing_wave_coarse (the
+# period at the wall gauge against second-order theory). Measured (build of 2026-12-17, three periods, frames every
+# 0.1 s): 3D +0.99% at dx = 0.02 m on one process (+0.64% on two) and +2.11% at dx = 0.04 m, 2D -1.30% and +1.86%
+# at the same two spacings, so at dx = 0.04 m (25 particles per depth, where this test used to run, disabled) the
+# 2% tolerance measured the resolution in 2D as much as in 3D. 7.2 minutes on one process, the longest test (ctest
+# -j2 runs all the others beside it in about the same time).
+isph_validation_test(standing_wave_3d standing_wave tests/integration/standing_wave_3d.yaml)
+set_tests_properties(standing_wave_3d PROPERTIES TIMEOUT 1800)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/waves.cmake)
 
