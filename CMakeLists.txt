@@ -55,6 +55,17 @@ if(NOT ISPH_PETSC_HYPRE)
                       "'petsc-dev' and 'libhypre-dev'")
 endif()
 
+# hypre itself (PETSc's link line does not export it): -ppe_assembly hypre lends the assembled rows to a hypre
+# ParCSR matrix (solvers/pressure_solver.cpp).
+find_path(ISPH_HYPRE_INCLUDE_DIR _hypre_parcsr_mv.h PATH_SUFFIXES hypre)
+find_library(ISPH_HYPRE_LIBRARY HYPRE)
+if(NOT ISPH_HYPRE_INCLUDE_DIR OR NOT ISPH_HYPRE_LIBRARY)
+  message(FATAL_ERROR "hypre's headers or library not found: install the Debian package 'libhypre-dev'")
+endif()
+add_library(isph_hypre INTERFACE)
+target_include_directories(isph_hypre SYSTEM INTERFACE ${ISPH_HYPRE_INCLUDE_DIR})
+target_link_libraries(isph_hypre INTERFACE ${ISPH_HYPRE_LIBRARY})
+
 isph_require_pkgconfig(HDF5 hdf5-openmpi libhdf5-openmpi-dev)
 isph_require_config(yaml-cpp libyaml-cpp-dev)
 isph_require_config(Eigen3 libeigen3-dev)
@@ -93,7 +104,7 @@ file(GLOB ISPH_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp ${CMAKE_SOU
 add_library(isph_lib STATIC ${ISPH_SRC})
 target_include_directories(isph_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
                                            ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(isph_lib PUBLIC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_CXX MPI::MPI_C
+target_link_libraries(isph_lib PUBLIC PkgConfig::PETSC isph_hypre PkgConfig::HDF5 MPI::MPI_CXX MPI::MPI_C
                                       yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(isph_lib PUBLIC OpenMP::OpenMP_CXX)

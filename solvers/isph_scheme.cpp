@@ -27,6 +27,7 @@ IsphScheme<Dim>::IsphScheme(const Case& c, ParticleSystem<Dim>& system, StageLog
       solver_(system.comm.comm(), c.pressure_solver, Dim),
       lattice_kernel_sum_(lattice_kernel_sum(system.kernel, system.dx)) {
   ppe_input_.laplacian_scale = 1.0 / lattice_laplacian_factor(system.kernel, system.dx);
+  ppe_.diagonal_first = solver_.diagonal_first();  // the row layout the solver's assembly mode lends to PETSc/hypre
 }
 
 template <int Dim>

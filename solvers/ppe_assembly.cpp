@@ -50,9 +50,32 @@ PetscInt sort_row(PetscInt begin, PetscInt end, std::vector<PetscInt>& col, std:
   return end > begin ? last + 1 : begin;
 }
 
+/// hypre's layout (ParCSR diagonal block): each row's diagonal entry moved to the front, the columns before it
+/// shifted one place up, so the rest stays in increasing order.
+void move_diagonals_first(PpeSystem& sys) {
+  for (PetscInt r = 0; r < sys.n_local; ++r) {
+    const PetscInt begin = sys.row_ptr[r];
+    PetscInt k = begin;
+    while (k < sys.row_ptr[r + 1] && sys.col[k] != sys.row_start + r) ++k;
+    ISPH_VERIFY(k < sys.row_ptr[r + 1], "row " << sys.row_start + r << " has no diagonal entry");
+    const PetscScalar diagonal = sys.val[k];
+    for (; k > begin; --k) {
+      sys.col[k] = sys.col[k - 1];
+      sys.val[k] = sys.val[k - 1];
+    }
+    sys.col[begin] = sys.row_start + r;
+    sys.val[begin] = diagonal;
+  }
+}
+
 }  // namespace
 
 PetscInt PpeSystem::diagonal(PetscInt r) const {
+  if (diagonal_first) {
+    ISPH_VERIFY(row_ptr[r] < row_ptr[r + 1] && col[row_ptr[r]] == row_start + r,
+                "row " << row_start + r << " does not start with its diagonal entry");
+    return row_ptr[r];
+  }
   const auto first = col.begin() + row_ptr[r], last = col.begin() + row_ptr[r + 1];
   const auto at = std::lower_bound(first, last, row_start + r);
   ISPH_VERIFY(at != last && *at == row_start + r, "row " << row_start + r << " has no diagonal entry");
@@ -233,6 +256,7 @@ void assemble_ppe(const ParticleSystem<Dim>& s, const PpeInput<Dim>& in, double 
   sys.row_ptr[n_rows] = to;
   sys.col.resize(to);
   sys.val.resize(to);
+  if (sys.diagonal_first) move_diagonals_first(sys);
 
   // Connected sets of rows without a Dirichlet row, over all ranks: remove their mean source, pin their first row.
   pin_floating_sets(s, anchored, sys);

@@ -50,10 +50,14 @@
 namespace isph {
 
 /// The assembled local rows of the PPE in compressed-row form with global column numbers, each row's columns in
-/// increasing order without repeats (the layout of PETSc's AIJ, which the pressure solver hands its arrays to).
+/// increasing order without repeats (the layout of PETSc's AIJ, which the pressure solver hands its arrays to),
+/// or, with `diagonal_first`, the diagonal entry first and the other columns after it in increasing order (the
+/// layout of hypre's ParCSR diagonal block, for -ppe_assembly hypre).
 struct PpeSystem {
   /// Index into col/val of local row r's diagonal entry.
   PetscInt diagonal(PetscInt r) const;
+
+  bool diagonal_first = false;  ///< set before assemble_ppe (PressureSolver::diagonal_first())
 
   PetscInt n_local = 0;  ///< rows owned by this process
   PetscInt n_global = 0;

@@ -1,9 +1,15 @@
 #include "solvers/pressure_solver.hpp"
 
+#include <_hypre_parcsr_mv.h>
+#include <petsc/private/petscimpl.h>  // PetscObjectStateIncrease(): the documented call after changing a matrix's
+                                      // arrays behind PETSc's back (it is declared only in this header)
+#include <petscmathypre.h>
+
 #include <algorithm>
 #include <cctype>
 #include <iterator>
 #include <sstream>
+#include <type_traits>
 
 #include "case/case_keys.hpp"
 #include "core/error.hpp"
@@ -188,8 +194,9 @@ void PressureSolver::configure(const Case::PressureSolver& options, int dimensio
   if (pc_type && std::string(pc_type) == PCHYPRE) ISPH_PETSC(PCHYPREGetType(pc, &hypre_type));
   if (!hypre_type || std::string(hypre_type) != "boomeramg")
     for (const auto& name : injected) ISPH_PETSC(PetscOptionsClearValue(nullptr, name.c_str()));
-  // -ppe_assembly arrays|rows|coo: how the matrix is handed to PETSc (docs/benchmarks.md measures them).
-  char assembly[16] = "arrays";
+  // -ppe_assembly hypre|arrays|rows|coo: how the matrix is handed to PETSc (docs/parallel.md and
+  // docs/benchmarks.md measure them).
+  char assembly[16] = "hypre";
   PetscBool set = PETSC_FALSE;
   ISPH_PETSC(PetscOptionsGetString(nullptr, "ppe_", "-assembly", assembly, sizeof assembly, &set));
   const std::string a(assembly);
@@ -199,8 +206,14 @@ void PressureSolver::configure(const Case::PressureSolver& options, int dimensio
     assembly_ = Assembly::rows;
   else if (a == "coo")
     assembly_ = Assembly::coo;
+  else if (a == "hypre")
+    assembly_ = Assembly::hypre;
   else
-    throw InputError("PETSc option -ppe_assembly " + shown(a) + ": expected arrays, rows or coo");
+    throw InputError("PETSc option -ppe_assembly " + shown(a) + ": expected arrays, rows, coo or hypre");
+  // The default lends the matrix to hypre for BoomerAMG; any other preconditioner (GAMG, Jacobi, LU, ...) wants
+  // PETSc's own AIJ matrix, so without an explicit -ppe_assembly it gets one.
+  const bool boomeramg = hypre_type && std::string(hypre_type) == "boomeramg";
+  if (!set && !boomeramg) assembly_ = Assembly::arrays;
 }
 
 void PressureSolver::set_up_on_small_system() {
@@ -237,11 +250,27 @@ void PressureSolver::set_up_on_small_system() {
 }
 
 PressureSolver::~PressureSolver() {
-  // Destructors must not throw: errors while freeing are ignored.
+  // Destructors must not throw: errors while freeing are ignored. The KSP first: it references the matrix, which
+  // (-ppe_assembly hypre) must go before the ParCSR matrix it wraps.
+  if (ksp_) (void)KSPDestroy(&ksp_);
   if (x_) (void)VecDestroy(&x_);
   if (b_) (void)VecDestroy(&b_);
   if (a_) (void)MatDestroy(&a_);
-  if (ksp_) (void)KSPDestroy(&ksp_);
+  destroy_parcsr();
+}
+
+void PressureSolver::destroy_parcsr() {
+  if (!parcsr_) return;
+  // The arrays belong to isph (the assembled system or this solver): hypre must not free them. (hypre frees a
+  // CSR block's row offsets whatever its data-owner flag says.)
+  for (hypre_CSRMatrix* block : {hypre_ParCSRMatrixDiag(parcsr_), hypre_ParCSRMatrixOffd(parcsr_)}) {
+    hypre_CSRMatrixI(block) = nullptr;
+    hypre_CSRMatrixJ(block) = nullptr;
+    hypre_CSRMatrixData(block) = nullptr;
+  }
+  hypre_ParCSRMatrixColMapOffd(parcsr_) = nullptr;
+  (void)hypre_ParCSRMatrixDestroy(parcsr_);
+  parcsr_ = nullptr;
 }
 
 void PressureSolver::resize_vectors(const PpeSystem& sys) {
@@ -259,6 +288,7 @@ void PressureSolver::resize_vectors(const PpeSystem& sys) {
   }
   set_up_ = false;
   if (a_) ISPH_PETSC(MatDestroy(&a_));
+  destroy_parcsr();
   if (x_) ISPH_PETSC(VecDestroy(&x_));
   if (b_) ISPH_PETSC(VecDestroy(&b_));
   ISPH_PETSC(VecCreateMPI(comm_, sys.n_local, sys.n_global, &b_));
@@ -302,6 +332,13 @@ void PressureSolver::build_matrix_from_arrays(const PpeSystem& sys) {
     ISPH_PETSC(MatCreateSeqAIJWithArrays(comm_, sys.n_local, sys.n_local, row_ptr, col, val, &a_));
     return;
   }
+  split_rows(sys);
+  ISPH_PETSC(MatCreateMPIAIJWithSplitArrays(comm_, sys.n_local, sys.n_local, sys.n_global, sys.n_global,
+                                            diag_ptr_.data(), diag_col_.data(), diag_val_.data(), off_ptr_.data(),
+                                            off_col_.data(), off_val_.data(), &a_));
+}
+
+void PressureSolver::split_rows(const PpeSystem& sys) {
   const PetscInt lo = sys.row_start, hi = sys.row_start + sys.n_local;
   diag_ptr_.assign(1, 0);
   off_ptr_.assign(1, 0);
@@ -322,12 +359,107 @@ void PressureSolver::build_matrix_from_arrays(const PpeSystem& sys) {
     diag_ptr_.push_back(static_cast<PetscInt>(diag_col_.size()));
     off_ptr_.push_back(static_cast<PetscInt>(off_col_.size()));
   }
-  ISPH_PETSC(MatCreateMPIAIJWithSplitArrays(comm_, sys.n_local, sys.n_local, sys.n_global, sys.n_global,
-                                            diag_ptr_.data(), diag_col_.data(), diag_val_.data(), off_ptr_.data(),
-                                            off_col_.data(), off_val_.data(), &a_));
+}
+
+void PressureSolver::build_matrix_hypre(const PpeSystem& sys) {
+  // isph's arrays are lent to hypre as they are: the index and value types must be hypre's.
+  static_assert(std::is_same_v<PetscInt, HYPRE_Int> && std::is_same_v<PetscInt, HYPRE_BigInt> &&
+                    std::is_same_v<PetscScalar, HYPRE_Complex>,
+                "-ppe_assembly hypre lends PETSc's index and value arrays to hypre: their types must agree");
+  ISPH_VERIFY(sys.diagonal_first, "-ppe_assembly hypre needs the rows with their diagonal first");
+  const auto n = static_cast<std::size_t>(sys.n_local);
+  PetscMPIInt size = 1;
+  MPI_Comm_size(comm_, &size);
+  // The blocks as hypre stores them: the diagonal block with local column numbers and each row's diagonal first
+  // (BoomerAMG's smoothers read it there), the off-diagonal block with positions in col_map (increasing global
+  // columns). On one process the diagonal block is the assembled system itself (global = local numbers).
+  PetscInt *diag_i = nullptr, *diag_j = nullptr, *offd_i = nullptr, *offd_j = nullptr, *col_map = nullptr;
+  PetscScalar *diag_data = nullptr, *offd_data = nullptr;
+  PetscInt n_col_map = 0;
+  zeros_.assign(n + 1, 0);
+  if (size == 1) {
+    diag_i = const_cast<PetscInt*>(sys.row_ptr.data());  // hypre only reads a matrix it is handed
+    diag_j = const_cast<PetscInt*>(sys.col.data());
+    diag_data = const_cast<PetscScalar*>(sys.val.data());
+    offd_i = zeros_.data();
+  } else {
+    split_rows(sys);  // keeps each row's order: the diagonal, on this process, stays first in its block
+    col_map_.assign(off_col_.begin(), off_col_.end());
+    std::sort(col_map_.begin(), col_map_.end());
+    col_map_.erase(std::unique(col_map_.begin(), col_map_.end()), col_map_.end());
+    off_local_col_.resize(off_col_.size());
+    for (std::size_t k = 0; k < off_col_.size(); ++k)
+      off_local_col_[k] =
+          static_cast<PetscInt>(std::lower_bound(col_map_.begin(), col_map_.end(), off_col_[k]) - col_map_.begin());
+    diag_i = diag_ptr_.data();
+    diag_j = diag_col_.data();
+    diag_data = diag_val_.data();
+    offd_i = off_ptr_.data();
+    offd_j = off_local_col_.data();
+    offd_data = off_val_.data();
+    col_map = col_map_.data();
+    n_col_map = static_cast<PetscInt>(col_map_.size());
+  }
+  hypre_CSRMatrix *diag = nullptr, *offd = nullptr;
+  const auto lend = [&](PetscInt* di, PetscInt* dj, PetscScalar* dv, PetscInt* oi, PetscInt* oj, PetscScalar* ov,
+                        PetscInt* map, PetscInt n_map) {
+    diag = hypre_ParCSRMatrixDiag(parcsr_);
+    offd = hypre_ParCSRMatrixOffd(parcsr_);
+    for (hypre_CSRMatrix* block : {diag, offd}) {
+      // A row-compression index computed for the previous pattern would be wrong for this one.
+      hypre_TFree(hypre_CSRMatrixRownnz(block), HYPRE_MEMORY_HOST);
+      hypre_CSRMatrixRownnz(block) = nullptr;
+      hypre_CSRMatrixNumRownnz(block) = sys.n_local;
+      hypre_CSRMatrixOwnsData(block) = 0;
+    }
+    hypre_CSRMatrixI(diag) = di;
+    hypre_CSRMatrixJ(diag) = dj;
+    hypre_CSRMatrixData(diag) = dv;
+    hypre_CSRMatrixNumNonzeros(diag) = di[n];
+    hypre_CSRMatrixI(offd) = oi;
+    hypre_CSRMatrixJ(offd) = oj;
+    hypre_CSRMatrixData(offd) = ov;
+    hypre_CSRMatrixNumNonzeros(offd) = oi[n];
+    hypre_CSRMatrixNumCols(offd) = n_map;
+    hypre_ParCSRMatrixColMapOffd(parcsr_) = map;
+    // Transposes, made lazily by some hypre operations, were of the previous matrix.
+    for (hypre_CSRMatrix** transpose : {&hypre_ParCSRMatrixDiagT(parcsr_), &hypre_ParCSRMatrixOffdT(parcsr_)})
+      if (*transpose) {
+        hypre_CSRMatrixDestroy(*transpose);
+        *transpose = nullptr;
+      }
+    // The communication pattern of a product is built from col_map at the first product and kept: rebuild it.
+    if (hypre_ParCSRMatrixCommPkg(parcsr_)) {
+      hypre_MatvecCommPkgDestroy(hypre_ParCSRMatrixCommPkg(parcsr_));
+      hypre_ParCSRMatrixCommPkg(parcsr_) = nullptr;
+    }
+    if (hypre_ParCSRMatrixCommPkgT(parcsr_)) {
+      hypre_MatvecCommPkgDestroy(hypre_ParCSRMatrixCommPkgT(parcsr_));
+      hypre_ParCSRMatrixCommPkgT(parcsr_) = nullptr;
+    }
+  };
+  if (!parcsr_) {
+    // One ParCSR matrix and one PETSc matrix around it while the unknowns stay the same (resize_vectors() frees
+    // both): BoomerAMG keeps a pointer to the matrix it was set up with, so a reused hierarchy's finest level is
+    // always this step's matrix, never one whose arrays were overwritten. PETSc wraps it while it is empty (no
+    // entries), so that its assembly has nothing to do; the arrays are lent after.
+    HYPRE_BigInt starts[2] = {sys.row_start, sys.row_start + sys.n_local};
+    parcsr_ = hypre_ParCSRMatrixCreate(comm_, sys.n_global, sys.n_global, starts, starts, 0, 0, 0);
+    ISPH_VERIFY(parcsr_, "hypre could not create a ParCSR matrix of " << sys.n_global << " rows");
+    lend(zeros_.data(), nullptr, nullptr, zeros_.data(), nullptr, nullptr, nullptr, 0);
+    ISPH_PETSC(MatCreateFromParCSR(parcsr_, MATHYPRE, PETSC_USE_POINTER, &a_));
+  }
+  lend(diag_i, diag_j, diag_data, offd_i, offd_j, offd_data, col_map, n_col_map);
+  ISPH_VERIFY(hypre_ParCSRMatrixSetNumNonzeros(parcsr_) == 0, "hypre could not count the matrix's entries");
+  // The matrix changed behind PETSc's back: say so, or the preconditioner set-up would think it unchanged.
+  ISPH_PETSC(PetscObjectStateIncrease(reinterpret_cast<PetscObject>(a_)));
 }
 
 void PressureSolver::build_matrix(const PpeSystem& sys) {
+  if (assembly_ == Assembly::hypre) {
+    build_matrix_hypre(sys);
+    return;
+  }
   if (assembly_ == Assembly::coo) {
     build_matrix_coo(sys);
     return;

@@ -4,10 +4,15 @@
 // ppe_assembly.hpp and docs/theory.md). Defaults are set in code and KSPSetFromOptions() is called last, so every
 // -ppe_ksp_* and -ppe_pc_* option on the command line wins.
 //
-// The matrix is rebuilt every step (particles move, so its pattern changes) as a PETSc AIJ matrix on
-// PETSC_COMM_WORLD with global row numbers, made on the assembled system's own arrays (-ppe_assembly arrays, the
-// default: no copy on one process, a split into the diagonal and off-diagonal blocks on several) or, for
-// comparison, filled row by row into an exactly preallocated matrix (rows) or from coordinates (coo).
+// The matrix is rebuilt every step (particles move, so its pattern changes) with global row numbers on
+// PETSC_COMM_WORLD. By default (-ppe_assembly hypre) it is a hypre ParCSR matrix lent the assembled system's own
+// arrays (rows with the diagonal first, hypre's layout; on several processes a split into the diagonal and
+// off-diagonal blocks) and wrapped as a PETSc MATHYPRE: the matrix is held once, since PCHYPRE uses such a matrix
+// as it is instead of converting an AIJ matrix into its own copy at every setup, and a reused BoomerAMG hierarchy
+// smooths with this step's matrix on its finest level rather than with the copy it was built from (27% fewer
+// iterations on the dam break: docs/parallel.md). For comparison the matrix can instead be a PETSc AIJ matrix made
+// on the sorted rows (arrays: no copy on one process), filled row by row into an exactly preallocated matrix
+// (rows) or from coordinates (coo).
 // The previous step's pressure is the initial guess. A solve that does not converge is an error.
 //
 // The BoomerAMG hierarchy is reused for up to `pressure_solver.reuse_preconditioner` solves and rebuilt at the
@@ -20,6 +25,8 @@
 
 #include "case/case.hpp"
 #include "solvers/ppe_assembly.hpp"
+
+struct hypre_ParCSRMatrix_struct;  // hypre's ParCSR matrix (_hypre_parcsr_mv.h), used by pressure_solver.cpp only
 
 namespace isph {
 
@@ -56,12 +63,20 @@ class PressureSolver {
   /// "cg+hypre" etc., after options were applied.
   std::string description() const;
 
+  /// The row layout solve() expects (PpeSystem::diagonal_first): hypre's, diagonal first, for -ppe_assembly hypre.
+  bool diagonal_first() const { return assembly_ == Assembly::hypre; }
+
  private:
   void configure(const Case::PressureSolver& options, int dimension);
   void set_up_on_small_system();
   void build_matrix(const PpeSystem& sys);
   void build_matrix_coo(const PpeSystem& sys);
   void build_matrix_from_arrays(const PpeSystem& sys);
+  void build_matrix_hypre(const PpeSystem& sys);
+  /// Several processes: sys's rows split into the diagonal block (local columns) and the rest (global columns).
+  void split_rows(const PpeSystem& sys);
+  /// Free the ParCSR matrix of -ppe_assembly hypre, after taking back the arrays it was lent.
+  void destroy_parcsr();
   void resize_vectors(const PpeSystem& sys);
   /// ISPH_VERIFY the sizes and column range of what is handed to PETSc.
   void check_system(const PpeSystem& sys, const std::vector<PetscScalar>& p) const;
@@ -77,13 +92,18 @@ class PressureSolver {
   ::Vec b_ = nullptr, x_ = nullptr;
   PetscInt n_local_ = -1, n_global_ = -1;
   int reuse_steps_;  ///< pressure_solver.reuse_preconditioner
-  enum class Assembly { arrays, rows, coo };
-  Assembly assembly_ = Assembly::arrays;  ///< -ppe_assembly
+  enum class Assembly { arrays, rows, coo, hypre };
+  Assembly assembly_ = Assembly::hypre;  ///< -ppe_assembly
   std::vector<PetscInt> coo_rows_, coo_cols_;
   /// Several processes, -ppe_assembly arrays: the rows split into this process's diagonal block (local column
   /// numbers) and the rest (global), which the matrix is made on.
   std::vector<PetscInt> diag_ptr_, diag_col_, off_ptr_, off_col_;
   std::vector<PetscScalar> diag_val_, off_val_;
+  /// -ppe_assembly hypre: the ParCSR matrix a_ wraps (one per set of unknowns, lent the arrays every step), the
+  /// off-diagonal block's columns as positions in col_map_ (its global columns, increasing), and n + 1 zeros for
+  /// an empty off-diagonal block.
+  hypre_ParCSRMatrix_struct* parcsr_ = nullptr;
+  std::vector<PetscInt> off_local_col_, col_map_, zeros_;
   bool set_up_ = false;                   ///< a hierarchy exists for the current unknowns
   std::int64_t numbering_at_setup_ = -1;  ///< PpeSystem::numbering when the hierarchy was built
   int solves_since_setup_ = 0;

@@ -98,7 +98,7 @@ double surface_depth(const ParticleSystem<Dim>& s) {
 }
 
 template <int Dim>
-PpeSystem assemble(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_star) {
+PpeSystem assemble(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_star, bool diagonal_first = false) {
   // Walls at rest with their geometric normals; surface particles carry rho0 g depth, the flat surface's value.
   isph::WallMotion<Dim> walls;
   walls.acceleration.assign(s.particles.size(), Vec<Dim>::Zero());
@@ -111,6 +111,7 @@ PpeSystem assemble(const ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& u_
   // The plain Laplacian (1-8), whose lattice values the checks below know (the scheme divides it by its lattice
   // factor, laplacian_scale = 1/c; the structure checked here is the same).
   PpeSystem sys;
+  sys.diagonal_first = diagonal_first;
   isph::number_ppe_rows(s, sys);
   isph::assemble_ppe(s, in, dt, sys);
   return sys;
@@ -291,15 +292,20 @@ void check_hydrostatic_solution(const char* text) {
   const auto s = make_tank<Dim>(text);
   // u* = dt g for fluid and walls alike: no divergence, so the pressure is driven by the surface values, the wall
   // rows' hydrostatic continuation and the free-surface consistency term m_i . G alone.
-  const auto sys = assemble(s, make_u_star(s, false));
   // Each way of handing the matrix to PETSc (-ppe_assembly) must give the same matrix, hence the same answer.
-  const char* assembly = GENERATE("arrays", "rows", "coo");
+  const char* assembly = GENERATE("arrays", "rows", "coo", "hypre");
   REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_assembly", assembly) == 0);
   isph::Case::PressureSolver options;
   options.rtol = 1e-12;
   options.max_iterations = 500;
   isph::PressureSolver solver(PETSC_COMM_WORLD, options);
   REQUIRE(PetscOptionsClearValue(nullptr, "-ppe_assembly") == 0);
+  const auto sys = assemble(s, make_u_star(s, false), solver.diagonal_first());
+  if (solver.diagonal_first())  // hypre's layout: each row starts with its diagonal, the rest increasing
+    for (PetscInt r = 0; r < sys.n_local; ++r) {
+      REQUIRE(sys.col[sys.row_ptr[r]] == sys.row_start + r);
+      for (PetscInt k = sys.row_ptr[r] + 2; k < sys.row_ptr[r + 1]; ++k) REQUIRE(sys.col[k] > sys.col[k - 1]);
+    }
   std::vector<PetscScalar> pressure(sys.n_local, 0.0);
   const auto result = solver.solve(sys, pressure);
   INFO("dimension " << Dim << ", assembly " << assembly << ", solver " << solver.description() << ", reason "

@@ -13,8 +13,8 @@
 namespace {
 
 constexpr double dx = 0.01;
-constexpr double depth = 0.1;      // the water layer on the floor: its lattice rows end at y = depth - dx/2
-constexpr double slab_lo = 0.2;    // the airborne slab, 0.2-0.25 m, above a dry gap of 10 dx
+constexpr double depth = 0.1;    // the water layer on the floor: its lattice rows end at y = depth - dx/2
+constexpr double slab_lo = 0.2;  // the airborne slab, 0.2-0.25 m, above a dry gap of 10 dx
 constexpr double slab_hi = 0.25;
 // The tolerance of a reading: C = 1/2 is where a lattice's volume ends only up to the lattice's kernel sum (1.01,
 // not 1, for Wendland C2 at h = 1.3 dx, over a fall of C across about 2h) and the curvature of C between samples
@@ -31,8 +31,11 @@ std::string case_text(bool with_slab) {
   const std::string lo = Dim == 2 ? "[0, " : "[0, 0, ";
   std::string text = "name: gauges\ndimension: " + d + "\nparticle_spacing: " + std::to_string(dx) +
                      "\ntime: {end: 1.0}\ngeometry:\n"
-                     "  - {type: tank, min: " + lo + "0], max: [0.3, " + y + "0.4], open_top: true}\n"
-                     "  - {type: fluid_box, min: " + lo + "0], max: [0.3, " + y + std::to_string(depth) + "]}\n";
+                     "  - {type: tank, min: " +
+                     lo + "0], max: [0.3, " + y +
+                     "0.4], open_top: true}\n"
+                     "  - {type: fluid_box, min: " +
+                     lo + "0], max: [0.3, " + y + std::to_string(depth) + "]}\n";
   if (with_slab)
     text += "  - {type: fluid_box, min: " + lo + std::to_string(slab_lo) + "], max: [0.3, " + y +
             std::to_string(slab_hi) + "]}\n";
