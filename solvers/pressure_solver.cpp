@@ -124,15 +124,14 @@ void check_tolerances(KSP ksp) {
 bool ppe_options_given() { return !ppe_options().empty(); }
 
 PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& options, int dimension)
-    : comm_(comm), reuse_steps_(options.reuse_preconditioner) {
-  ISPH_PETSC(KSPCreate(comm_, &ksp_));
+    : comm_(comm), options_(options), dimension_(dimension), reuse_steps_(options.reuse_preconditioner) {
   // Every option is applied and the KSP set up on a small matrix now, while the run can still be refused without
   // having touched its output directory: a bad option is a bad command line (exit status 2).
   std::string error;
   {
     QuietPetscErrors quiet;
     try {
-      configure(options, dimension);
+      new_ksp();
       set_up_on_small_system();
     } catch (const PetscFailure&) {
       error = quiet.message().empty() ? "unknown error" : quiet.message();
@@ -140,6 +139,15 @@ PressureSolver::PressureSolver(MPI_Comm comm, const Case::PressureSolver& option
   }
   if (!error.empty()) refuse_options(error);
   check_tolerances(ksp_);
+}
+
+void PressureSolver::new_ksp() {
+  // A new KSP rather than KSPReset(): KSPReset does not clear every preconditioner's inner solvers (GAMG keeps its
+  // coarse solver's sizes and then refuses the next matrix: "Cannot change local size of Amat after use"), and it
+  // drops what KSPSetFromOptions attached (viewers such as -ppe_ksp_view).
+  if (ksp_) ISPH_PETSC(KSPDestroy(&ksp_));
+  ISPH_PETSC(KSPCreate(comm_, &ksp_));
+  configure(options_, dimension_);
 }
 
 void PressureSolver::configure(const Case::PressureSolver& options, int dimension) {
@@ -210,17 +218,21 @@ void PressureSolver::configure(const Case::PressureSolver& options, int dimensio
     assembly_ = Assembly::hypre;
   else
     throw InputError("PETSc option -ppe_assembly " + shown(a) + ": expected arrays, rows, coo or hypre");
-  // The default lends the matrix to hypre for BoomerAMG; any other preconditioner (GAMG, Jacobi, LU, ...) wants
-  // PETSc's own AIJ matrix, so without an explicit -ppe_assembly it gets one.
-  const bool boomeramg = hypre_type && std::string(hypre_type) == "boomeramg";
-  if (!set && !boomeramg) assembly_ = Assembly::arrays;
+  // hypre and arrays lend isph's arrays, which the next assembly overwrites. PCHYPRE is safe with both: it uses
+  // the current MATHYPRE matrix or a copy of an AIJ one. Other preconditioners (GAMG, Jacobi, LU, ...) keep the
+  // matrix they were built with, and GAMG's smoothers apply it while the preconditioner is reused: they need a
+  // matrix that owns its values, filled row by row (rows, the default for them) or from coordinates (coo).
+  const bool pc_hypre = pc_type && std::string(pc_type) == PCHYPRE;
+  if (!pc_hypre && !set) assembly_ = Assembly::rows;
+  if (!pc_hypre && (assembly_ == Assembly::hypre || assembly_ == Assembly::arrays))
+    throw InputError("PETSc option -ppe_assembly " + a + ": needs -ppe_pc_type hypre (with -ppe_pc_type " +
+                     shown(std::string(pc_type ? pc_type : "?")) + " use rows or coo)");
 }
 
 void PressureSolver::set_up_on_small_system() {
   // Some options are only acted on when the preconditioner is built (a factorisation package, a field split,
-  // hypre's own parameter checks): build it once for the 1D Laplacian on a few rows, then drop it again. KSPReset
-  // keeps the type and the options; it drops what KSPSetFromOptions attached, so that is applied again (as after a
-  // change of size, resize_vectors()).
+  // hypre's own parameter checks): build it once for the 1D Laplacian on a few rows, then start again with a new
+  // KSP with the same options (as after a change of size, resize_vectors()).
   const PetscInt n = 8;
   ::Mat a = nullptr;
   ISPH_PETSC(MatCreate(comm_, &a));
@@ -245,8 +257,7 @@ void PressureSolver::set_up_on_small_system() {
   } destroy{a};
   ISPH_PETSC(KSPSetOperators(ksp_, a, a));
   ISPH_PETSC(KSPSetUp(ksp_));
-  ISPH_PETSC(KSPReset(ksp_));
-  ISPH_PETSC(KSPSetFromOptions(ksp_));
+  new_ksp();
 }
 
 PressureSolver::~PressureSolver() {
@@ -281,11 +292,7 @@ void PressureSolver::resize_vectors(const PpeSystem& sys) {
   if (!changed) return;
   // The set of unknowns changed size (walls got wet or dry) or moved between processes: the KSP and its
   // preconditioner start afresh, keeping their type and options.
-  if (n_global_ >= 0) {
-    ISPH_PETSC(KSPReset(ksp_));
-    // KSPReset also drops what KSPSetFromOptions attached (viewers such as -ppe_ksp_view): apply it again.
-    ISPH_PETSC(KSPSetFromOptions(ksp_));
-  }
+  if (n_global_ >= 0) new_ksp();
   set_up_ = false;
   if (a_) ISPH_PETSC(MatDestroy(&a_));
   destroy_parcsr();

@@ -67,6 +67,8 @@ class PressureSolver {
   bool diagonal_first() const { return assembly_ == Assembly::hypre; }
 
  private:
+  /// Destroy the KSP (if any) and make a new one with the case's settings and the -ppe_ options.
+  void new_ksp();
   void configure(const Case::PressureSolver& options, int dimension);
   void set_up_on_small_system();
   void build_matrix(const PpeSystem& sys);
@@ -87,6 +89,8 @@ class PressureSolver {
   bool needs_setup(const PpeSystem& sys) const;
 
   MPI_Comm comm_;
+  Case::PressureSolver options_;
+  int dimension_;
   KSP ksp_ = nullptr;
   ::Mat a_ = nullptr;  // PETSc types, not isph::Mat/Vec
   ::Vec b_ = nullptr, x_ = nullptr;

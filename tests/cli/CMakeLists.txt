@@ -54,3 +54,12 @@ isph_cli_test(compare_scheme_twice 2 "--schemes: scheme 'wcsph' given twice"
               compare ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml --schemes wcsph,riemann,wcsph --out ${out})
 isph_cli_test(schemes_on_run 2 "--schemes is an option of isph compare, not of isph run"
               run ${PROJECT_SOURCE_DIR}/cases/hydrostatic.yaml --schemes isph --out ${out})
+# A preconditioner other than BoomerAMG runs (isph --help lists gamg): PETSc's GAMG on the dam break for 0.1 s,
+# through the PPE's changes of size (walls getting wet: a new KSP each time, pressure_solver.cpp new_ksp()).
+isph_cli_test(pc_gamg 0 "t = 0.1000 s \\(100.0%\\)" run ${PROJECT_SOURCE_DIR}/cases/dam_break.yaml --set time.end=0.1
+              --out ${out}/pc_gamg -ppe_pc_type gamg)
+# ... but not on arrays lent to PETSc, which GAMG's smoothers would apply after the next assembly overwrote them.
+isph_cli_test(pc_gamg_arrays 2
+              "PETSc option -ppe_assembly arrays: needs -ppe_pc_type hypre \\(with -ppe_pc_type gamg use rows or coo\\)"
+              run ${PROJECT_SOURCE_DIR}/cases/dam_break.yaml --out ${out}/pc_gamg_arrays -ppe_pc_type gamg
+              -ppe_assembly arrays)
