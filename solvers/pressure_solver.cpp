@@ -383,7 +383,7 @@ void PressureSolver::build_matrix_hypre(const PpeSystem& sys) {
   PetscInt *diag_i = nullptr, *diag_j = nullptr, *offd_i = nullptr, *offd_j = nullptr, *col_map = nullptr;
   PetscScalar *diag_data = nullptr, *offd_data = nullptr;
   PetscInt n_col_map = 0;
-  zeros_.assign(n + 1, 0);
+  if (zeros_.size() != n + 1) zeros_.assign(n + 1, 0);  // once per set of unknowns, not every step
   if (size == 1) {
     diag_i = const_cast<PetscInt*>(sys.row_ptr.data());  // hypre only reads a matrix it is handed
     diag_j = const_cast<PetscInt*>(sys.col.data());
@@ -407,11 +407,10 @@ void PressureSolver::build_matrix_hypre(const PpeSystem& sys) {
     col_map = col_map_.data();
     n_col_map = static_cast<PetscInt>(col_map_.size());
   }
-  hypre_CSRMatrix *diag = nullptr, *offd = nullptr;
   const auto lend = [&](PetscInt* di, PetscInt* dj, PetscScalar* dv, PetscInt* oi, PetscInt* oj, PetscScalar* ov,
                         PetscInt* map, PetscInt n_map) {
-    diag = hypre_ParCSRMatrixDiag(parcsr_);
-    offd = hypre_ParCSRMatrixOffd(parcsr_);
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(parcsr_);
+    hypre_CSRMatrix* offd = hypre_ParCSRMatrixOffd(parcsr_);
     for (hypre_CSRMatrix* block : {diag, offd}) {
       // A row-compression index computed for the previous pattern would be wrong for this one.
       hypre_TFree(hypre_CSRMatrixRownnz(block), HYPRE_MEMORY_HOST);
