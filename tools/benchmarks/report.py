@@ -806,9 +806,11 @@ def _method(w, records):
     w("")
 
 
-def _lever_set(w, work, name, command):
-    """One lever set's table from WORK/name, or the command that measures it."""
-    levers = load(os.path.join(work, name))
+def _lever_set(w, image_dir, name, command):
+    """One lever set's table from its copy in docs/images/benchmarks/ (refreshed from the work directory when that
+    holds a newer run, so that `tools/bench --parallel` alone keeps the committed levers), or the command that
+    measures it."""
+    levers = load(os.path.join(image_dir, name))
     if levers:
         render_levers(w, levers)
     else:
@@ -822,13 +824,13 @@ def _levers(w, work, image_dir):
     for name in ("levers.json", "levers_3d.json"):
         if os.path.exists(os.path.join(work, name)):
             shutil.copy2(os.path.join(work, name), os.path.join(image_dir, name))
-    _lever_set(w, work, "levers.json", "tools/bench_levers")
+    _lever_set(w, image_dir, "levers.json", "tools/bench_levers")
     w("### 3D BoomerAMG settings")
     w("")
     w("The same kind of study on the 3D dam break (`tools/benchmarks/levers_3d.py` says why 3D gets its own set):")
     w("the strong threshold, aggressive coarsening, the coarsening and the interpolation of BoomerAMG.")
     w("")
-    _lever_set(w, work, "levers_3d.json", "tools/bench_levers --3d")
+    _lever_set(w, image_dir, "levers_3d.json", "tools/bench_levers --3d")
 
 
 def render(work, root=ROOT):
