@@ -118,6 +118,7 @@ void IsphScheme<Dim>::compute_ppe_sources(double dt) {
   ppe_input_.source.assign(n, 0.0);
   const double depth = case_.free_surface.surface_offset * s_.dx;
   const double alpha = case_.pressure_solver.density_relaxation;
+  const bool band_compression = case_.pressure_solver.surface_band == "compression";
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!is_fluid(p.kind[i])) continue;
@@ -131,10 +132,16 @@ void IsphScheme<Dim>::compute_ppe_sources(double dt) {
       const Vec<Dim>& normal = surface_.normal[i];
       const Vec<Dim>& gradient = p.pressure_gradient[i];
       ppe_input_.dirichlet[i] = gradient.dot(normal) < 0.0 ? depth * gradient.norm() : 0.0;
-    } else if (alpha > 0.0 && !surface_.near_surface[i]) {
+    } else if (alpha > 0.0) {
       // Density invariance (Asai et al. 2012): a particle whose full support holds more (less) volume than the
       // lattice is compressed (expanded); the source pushes a fraction alpha of that error out per step.
-      ppe_input_.source[i] = alpha * s_.rho0 * (surface_.kernel_sum[i] / lattice_kernel_sum_ - 1.0) / (dt * dt);
+      // In the surface band the support is cut by the surface, which lowers C_i by an amount that depends on the
+      // depth, so C_i < C0 says nothing there; C_i > C0 is compression whatever the depth. `surface_band:
+      // compression` pushes that out; with `none` (the default) the surface layer can compact, since no other term
+      // holds its spacing (docs/theory.md, "The surface band": why it is not the default).
+      const double error = surface_.kernel_sum[i] / lattice_kernel_sum_ - 1.0;
+      if (!surface_.near_surface[i] || (band_compression && error > 0.0))
+        ppe_input_.source[i] = alpha * s_.rho0 * error / (dt * dt);
     }
   }
   // A neighbour's Dirichlet value is read through its ghost copy too.

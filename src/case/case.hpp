@@ -98,6 +98,9 @@ struct Case {
     int reuse_preconditioner = 5;
     /// alpha of the density-invariance source alpha rho0 (C_i / C0 - 1) / dt^2 (Asai et al. 2012)
     double density_relaxation = 0.05;
+    /// the density-invariance source in the surface band (fluid particles with a surface neighbour):
+    /// "compression" (where C_i > C0 only) or "none"
+    std::string surface_band = "none";
   } pressure_solver;
 
   struct Collision {

@@ -169,9 +169,20 @@ void declare_keys(V& v, Case& c) {
             "alpha of the density-invariance source added to the divergence source of the pressure equation, "
             "alpha rho0 (C_i / C0 - 1) / dt^2 (Asai et al. 2012), with C_i the kernel sum of a particle and C0 its "
             "value on the undisturbed lattice: a particle set that has drifted from uniform volume is pushed back "
-            "towards it, a fraction alpha of the error per step. Applied to particles whose support holds no "
-            "surface particle; 0 turns it off."},
+            "towards it, a fraction alpha of the error per step. Applied in both directions to particles whose "
+            "support holds no surface particle, and in the surface band as `pressure_solver.surface_band` says; "
+            "0 turns it off."},
            c.pressure_solver.density_relaxation, Allowed::range(0.0, 1.0));
+  v.choice({"pressure_solver", "surface_band",
+            "The density-invariance source in the surface band, the fluid particles with a free-surface particle "
+            "in their support, whose kernel sum the surface truncates. `compression`: the source acts where "
+            "C_i > C0, which the truncation cannot cause, so such a particle is compressed for certain; "
+            "`none` (the default): no source in the band. With `none` the surface layer compacts (no other term "
+            "holds its spacing): a periodic progressive wave's mean level sinks 0.37 dx in 12 s, and a piston "
+            "wave loses 17-25% of its height over four wavelengths against 6-13% with `compression`; "
+            "`compression` makes a standing wave grow twice as fast and a dam break's particles diverge faster "
+            "between runs, so it is not the default (docs/theory.md, \"The surface band\")."},
+           c.pressure_solver.surface_band, {"compression", "none"});
 
   // The weakly compressible schemes (wcsph and riemann) share the equation of state, the sound speed, the laminar
   // viscosity and the acoustic time-step limit; artificial viscosity and delta-SPH are WCSPH's own dissipation.

@@ -152,6 +152,14 @@ isph_validation_test(hydrostatic_10s_narrow hydrostatic cases/hydrostatic.yaml
                           "--set" "probes=[{name: bottom, position: [0.1, 0.0]}]"
                      CHECK_ARGS "0.5")
 
+# The periodic progressive wave of the validation (cases/progressive_wave.yaml, dx = 1/60 m, 12 s, 20 s on one
+# core) with the density-invariance source in the surface band (`pressure_solver.surface_band: compression`): its
+# mean level over the last period stays within 0.1 dx of the still depth (the volume is constant and a periodic box
+# has no set-down). With the default `none` the surface layer compacts and the level sinks 0.37 dx (measured; the
+# known defect that `compression` removes, docs/theory.md).
+isph_validation_test(progressive_wave_level progressive_level cases/progressive_wave.yaml
+                     ARGS --set pressure_solver.surface_band=compression)
+
 # The standing wave in 3D (tests/integration/standing_wave_3d.yaml: the same tank, depth and initial surface,
 # uniform across a slice 6 dx wide between side walls) at dx = 0.02 m (50 particles per depth, as
 # standing_wave_coarse) for three linear periods: the same check and 2% tolerance as standing_wave_coarse (the

@@ -9,15 +9,19 @@ run_and_check.sh uses.
   check_validation.py standing_wave DIR              period at the gauge x0 within 2% of linear theory
   check_validation.py hydrostatic DIR H              after the last frame: pressure L2 error below 1%, max speed
                                                      below 1e-3 sqrt(g H), mean particle drift below 0.1 dx
+  check_validation.py progressive_level DIR          periodic progressive wave: the mean water level over the last
+                                                     period within 0.1 dx of the still-water depth
 
 Every tolerance is stated next to its check with where it comes from.
 """
 import os
 import sys
 
+import numpy as np
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 
-from validation import channel, hydrostatic, isph_io, standing_wave  # noqa: E402
+from validation import channel, hydrostatic, isph_io, standing_wave, waves  # noqa: E402
 
 
 def fail(message):
@@ -78,6 +82,28 @@ def check_hydrostatic(directory, depth):
         fail(f"mean particle drift {m['mean_drift']:.3e} dx >= 0.1 dx")
 
 
+def check_progressive_level(directory, p=waves.PROGRESSIVE):
+    g = isph_io.gauges(directory)
+    t = g["time"]
+    dx = isph_io.config_number(directory, "particle_spacing")
+    k = 2 * np.pi / p["wavelength"]
+    period = 2 * np.pi / np.sqrt(waves.G * k * np.tanh(k * p["depth"]))
+    last = t >= t[-1] - period
+    # The eight gauges stand an eighth of a wavelength apart over one period: their mean is the mean level of the
+    # box (the wave and its harmonics up to the 7th average out).
+    level = float(np.mean([np.mean(g[name][last]) for name in p["gauges"]])) - p["depth"]
+    print(f"progressive wave: mean level over the last period (t = {t[-1] - period:.2f}-{t[-1]:.2f} s) "
+          f"{1e3 * level:+.2f} mm = {level / dx:+.3f} dx")
+    # 0.1 dx: the fluid's volume is constant and a periodic box has no set-down, so the mean level stays at the
+    # still depth; the gauge reads a layer within 0.011 dx (tests/test_wave_gauges.cpp) and the lattice-carved
+    # initial surface holds the case's volume to a fraction of a row. The defect this guards against, the surface
+    # layer compacting with no density-invariance source in the surface band (`pressure_solver.surface_band:
+    # none`, the default), sinks the level by 0.37 dx over 12 s (the last period's mean, measured); the ctest runs
+    # with `compression`, which holds it 0.03 dx below (docs/theory.md, "The surface band").
+    if not abs(level) < 0.1 * dx:
+        fail(f"mean level {1e3 * level:+.2f} mm is {level / dx:+.3f} dx from the still depth (tolerance 0.1 dx)")
+
+
 if __name__ == "__main__":
     what = sys.argv[1]
     if what == "channel":
@@ -86,5 +112,7 @@ if __name__ == "__main__":
         check_standing_wave(sys.argv[2])
     elif what == "hydrostatic":
         check_hydrostatic(sys.argv[2], float(sys.argv[3]))
+    elif what == "progressive_level":
+        check_progressive_level(sys.argv[2])
     else:
         sys.exit(f"unknown check {what}")
