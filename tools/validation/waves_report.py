@@ -228,9 +228,11 @@ def wavemaker_section(r, runs, out, image_rel):
           "gauges: about 5% of H per metre with shifting, 3% without). Refining to dx = 1/80 m (4 particles per "
           f"wave height) recovers {100 * (fine['gauges']['g2']['H'] - wm['gauges']['g2']['H']) / w['height']:.1f}% "
           "of H at g2. The same wave in a periodic flume (next section) does not lose height in time, so the loss "
-          "is not a damping of travelling waves by the scheme as such; what in the flume takes the energy (the "
-          "paddle's wake, the still water the wave train enters, the transient from the beach) is not known yet. "
-          "The case was not tuned to meet the target.", ""]
+          "is not a damping of travelling waves by the scheme as such. Most of the loss is the compaction of the "
+          "surface layer, which no term of the default scheme holds: with the density-invariance source in the "
+          "surface band (`pressure_solver.surface_band: compression`, not the default) the same run measured -6.1, "
+          "-12.5 and -7.9% at g2, g3, g4 (2026-12-17; docs/theory.md, \"The surface band\", says what it costs "
+          "elsewhere and why it is not the default). The case was not tuned to meet the target.", ""]
     L += _beach_wall(wm["penetration"], r["tank_penetration"])
     return L + _run_time(runs, out, "wavemaker", "wavemaker_fine")
 
