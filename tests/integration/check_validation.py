@@ -21,7 +21,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 
-from validation import channel, hydrostatic, isph_io, standing_wave, waves  # noqa: E402
+from validation import channel, hydrostatic, isph_io, reference, standing_wave, waves  # noqa: E402
 
 
 def fail(message):
@@ -86,8 +86,8 @@ def check_progressive_level(directory, p=waves.PROGRESSIVE):
     g = isph_io.gauges(directory)
     t = g["time"]
     dx = isph_io.config_number(directory, "particle_spacing")
-    k = 2 * np.pi / p["wavelength"]
-    period = 2 * np.pi / np.sqrt(waves.G * k * np.tanh(k * p["depth"]))
+    # Linear theory's period (the same relation for a standing and a progressive wave of this k).
+    period = reference.standing_wave_period(waves.G, 2 * np.pi / p["wavelength"], p["depth"])
     last = t >= t[-1] - period
     # The eight gauges stand an eighth of a wavelength apart over one period: their mean is the mean level of the
     # box (the wave and its harmonics up to the 7th average out).
