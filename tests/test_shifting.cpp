@@ -153,3 +153,30 @@ TEST_CASE("free_surface: none leaves the surface particles in place and every ot
   // The outer row of the 30 x 30 block: 116 particles, some more where the disorder thins the second row.
   CHECK(n_surface >= 116);
 }
+
+TEST_CASE("speed_floor: fluid at rest is shifted as if it moved at f times the largest speed", "[shifting]") {
+  // Block `moving`: every particle at u0. Block `resting`: the same positions, every particle at rest except the
+  // corner particle 0, which keeps u0, so the largest speed U = |u0| in both. D_i = A h max(|u_i|, f U) dt is linear
+  // in the speed and no shift reaches the cap here (0.068 dx at most), so a resting deep particle's shift is exactly
+  // f times its shift in `moving` (to round-off), and zero with f = 0 (Skillen's D = A h |u_i| dt).
+  for (const double f : {0.0, 0.3}) {
+    DisorderedBlock moving("tangential"), resting("tangential");
+    moving.c.shifting.speed_floor = resting.c.shifting.speed_floor = f;
+    for (std::size_t i = 1; i < resting.s.n_owned(); ++i) resting.s.particles.velocity[i] = Vec<2>::Zero();
+    moving.s.refresh_neighbours();
+    resting.s.refresh_neighbours();
+    isph::shift_particles(moving.s, moving.surface.normal, dt, moving.c.shifting);
+    isph::shift_particles(resting.s, resting.surface.normal, dt, resting.c.shifting);
+    int n_deep = 0;
+    for (std::size_t i = 1; i < resting.s.n_owned(); ++i) {
+      if (!resting.deep(i)) continue;
+      ++n_deep;
+      const Vec<2> dr_moving = moving.s.particles.position[i] - moving.start[i];
+      const Vec<2> dr_resting = resting.s.particles.position[i] - resting.start[i];
+      INFO("f = " << f << ", particle at (" << resting.start[i].transpose() << ")");
+      REQUIRE(dr_moving.norm() > 1e-4 * dx);
+      REQUIRE((dr_resting - f * dr_moving).norm() <= 1e-12 * dx);
+    }
+    CHECK(n_deep > 0);
+  }
+}

@@ -114,6 +114,9 @@ struct Case {
     double coefficient = 2.0;         ///< A in D = A h |u| dt
     double max_shift = 0.1;           ///< cap on a shift per step, in units of dx
     double tensile_correction = 0.2;  ///< R of Lind et al.'s tensile term (0 disables)
+    /// f in D_i = A h max(|u_i|, f U) dt, U the fluid's largest speed: the slowest particles are shifted as if
+    /// they moved at f U (0, the default: Skillen et al.'s D = A h |u_i| dt)
+    double speed_floor = 0.0;
     /// where u is carried to the shifted position by u += (dr . grad) u: "interior" (particles without wall
     /// neighbours), "all" or "none"
     std::string velocity_correction = "interior";

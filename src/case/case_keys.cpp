@@ -243,6 +243,13 @@ void declare_keys(V& v, Case& c) {
            c.shifting.max_shift, Allowed::range(0.0, 0.5));
   v.number({"shifting", "tensile_correction", "R of Lind et al.'s tensile-instability term. 0 disables the term."},
            c.shifting.tensile_correction, Allowed::range(0.0, 1.0));
+  v.number({"shifting", "speed_floor",
+            "f in D_i = A h max(\\|u_i\\|, f U) dt, U the largest fluid speed of the step: fluid that moves slowly "
+            "while it is strained (the foot of a collapsing column) is shifted as if it moved at f U. 0 gives "
+            "D = A h \\|u_i\\| dt (Skillen et al. 2013); 1 gives A C_u h^2 per step when the CFL limit sets dt "
+            "(Lind et al.'s fixed D). 0.3 cuts a dam break's collisions fourfold but makes the run far more "
+            "sensitive to round-off (docs/theory.md, \"The shifting speed floor\")."},
+           c.shifting.speed_floor, Allowed::range(0.0, 1.0));
   v.choice({"shifting", "velocity_correction",
             "Which shifted particles carry their velocity to the new position by the Taylor step "
             "u += (dr . grad) u: those without wall neighbours (`interior`), every one (`all`) or none (`none`). "

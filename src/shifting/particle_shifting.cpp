@@ -22,11 +22,21 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
   s.halo().update_positions(p.position, s.n_owned());
   s.halo().update(p.velocity, s.n_owned());
 
+  // The speed floor f U (U: the fluid's largest speed, over all processes; f = 0 by default). With D_i = A h |u_i| dt
+  // alone, fluid that is strained while it moves slowly is hardly shifted, and its lattice follows the strain: at
+  // the foot of the collapsing dam-break column (dx = 5 mm) the rows close to 0.78 dx by t = 0.4 s, and pairs there
+  // make 45% of all collisions to t = 0.6 s (docs/theory.md, "The shifting speed floor").
+  double fastest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : fastest)
+  for (std::int64_t i = 0; i < n; ++i)
+    if (is_fluid(p.kind[i])) fastest = std::max(fastest, p.velocity[i].norm());
+  const double floor = parameters.speed_floor * s.comm.max(fastest);
+
   // Pass 1: the shift of every fluid particle, from the positions before any particle moves.
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!is_fluid(p.kind[i])) continue;
-    const double diffusion = parameters.coefficient * h * p.velocity[i].norm() * dt;
+    const double diffusion = parameters.coefficient * h * std::max(floor, p.velocity[i].norm()) * dt;
     if (!(diffusion > 0.0)) continue;
     if (p.free_surface[i] && !shift_surface) continue;
     Vec<Dim> grad_c = Vec<Dim>::Zero();

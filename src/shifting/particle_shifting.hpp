@@ -2,7 +2,12 @@
 // Particle shifting (book section 4.8), the Fickian form of Lind et al. (2012, J. Comput. Phys. 231:1499) with the
 // diffusion coefficient of Skillen et al. (2013):
 //
-//     dr_s,i = -D_i grad C_i,   C_i = sum_j V_j W_ij (fluid and wall j),   D_i = A h |u_i| dt
+//     dr_s,i = -D_i grad C_i,   C_i = sum_j V_j W_ij (fluid and wall j),   D_i = A h max(|u_i|, f U) dt
+//
+// with U the fluid's largest speed in the step and f = `speed_floor`. The default f = 0 is Skillen's D = A h |u_i| dt;
+// f > 0 shifts fluid that is slow but strained as if it moved at f U (f = 1 would be Lind's fixed D = A C_u h^2 per
+// step under the CFL limit, which crowds the surface band). docs/theory.md, "The shifting speed floor": f = 0.3
+// removes the collisions at the foot of a collapsing column, but makes runs far more sensitive to round-off.
 //
 // Particles drift down concentration gradients, which undoes the clustering and voids a purely
 // divergence-free projection lets accumulate, and pushes fluid off walls it gets too close to. The gradient
