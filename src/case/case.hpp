@@ -75,7 +75,7 @@ struct Case {
     double output_interval = 0.0;
     double cfl = 0.25;              ///< C_u in dt <= C_u h / max|u|
     double viscous_number = 0.125;  ///< C_nu in dt <= C_nu h^2 / nu
-    double force_number = 0.25;     ///< C_f in dt <= C_f sqrt(h / max|f|)
+    double force_number = 0.125;    ///< C_f in dt <= C_f sqrt(h / max|f|) (docs/theory.md: why not 0.25)
     double dt_max = 0.0;            ///< 0: no cap
     double dt_min = 1.0e-9;         ///< a time step below this stops the run
   } time;

@@ -126,8 +126,10 @@ void declare_keys(V& v, Case& c) {
   v.number({"time", "cfl", "C_u in dt <= C_u h / max\\|u\\|."}, c.time.cfl, Allowed::range(1e-6, 1.0));
   v.number({"time", "viscous_number", "C_nu in dt <= C_nu h^2 / nu."}, c.time.viscous_number,
            Allowed::range(1e-6, 0.5));
-  v.number({"time", "force_number", "C_f in dt <= C_f sqrt(h / \\|f\\|)."}, c.time.force_number,
-           Allowed::range(1e-6, 1.0));
+  v.number({"time", "force_number",
+            "C_f in dt <= C_f sqrt(h / \\|f\\|). The limit that sets dt in gentle waves: the wavemaker's height "
+            "at 2-4 wavelengths is -17 to -25% at 0.25 and -5 to -6% at 0.125 (docs/theory.md)."},
+           c.time.force_number, Allowed::range(1e-6, 1.0));
   v.number({"time", "dt_max", "Upper bound on the time step (s). 0 means no bound."}, c.time.dt_max,
            Allowed::non_negative("0 means no cap"));
   v.number({"time", "dt_min",

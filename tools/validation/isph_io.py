@@ -141,6 +141,16 @@ def summary(directory):
         return json.load(f)
 
 
+def optional_json(directory, name):
+    """The JSON file `name` in `directory` as a dict, or None if `directory` is empty or the file is missing (an
+    optional input of a report, such as an `isph compare` metrics.json)."""
+    path = os.path.join(directory, name) if directory else ""
+    if not path or not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
 def config(directory):
     """The resolved configuration config.yaml (docs/case-files.md#the-resolved-configuration-configyaml) as
     nested dicts and lists. isph writes numbers such as 1e-06 without a decimal point, which YAML 1.1 (PyYAML)

@@ -46,7 +46,7 @@ IMPACT_END = ["--set", "time.end=0.6", "--set", "output.probe_interval=0"]
 IMPACT_RUNS = [("dam_break_impact_fine", "cases/dam_break.yaml", IMPACT_END + ["--set", "particle_spacing=0.0025"],
                 "dx = 2.5 mm, to t = 0.6 s"),
                ("dam_break_impact_dt_half", "cases/dam_break.yaml",
-                IMPACT_END + ["--set", "time.cfl=0.125", "--set", "time.force_number=0.125"],
+                IMPACT_END + ["--set", "time.cfl=0.125", "--set", "time.force_number=0.0625"],
                 "dt / 2, to t = 0.6 s"),
                ("dam_break_impact", "cases/dam_break.yaml", IMPACT_END, "the case to t = 0.6 s"),
                ("fall_beside_wall", "tests/integration/fall_beside_wall.yaml", [], "the ctest's case")]

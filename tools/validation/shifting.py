@@ -45,17 +45,26 @@ def enabled(directory):
     return isph_io.config_value(directory, "shifting.enabled") is True
 
 
+GRID_OFFSETS = 8   # per axis: the occupied area is averaged over 8 x 8 (2D) positions of the 2 dx grid
+
+
 def occupied_area_growth(directory):
     """Area of the cells 2 dx wide that hold at least one fluid particle, last frame over first: a direct view of
-    the fluid's volume (spray and voids inside the fluid count as occupied area too, so it is not exactly 1 for
-    a run that conserves volume)."""
+    the fluid's volume (spray, voids inside the fluid and the cells a ragged surface cuts count as occupied area
+    too, so it is not exactly 1 for a run that conserves volume). Each frame's area is the mean over the grid
+    shifted by k 2 dx / 8 along each axis: with one grid the initial block, whose sides lie on cell faces, has no
+    partly filled cell while every later frame has them, and a film one or two particles thick fills one or two
+    rows of cells depending on where the faces lie (the bore: 2004 to 2079 cells over the offsets at t = 0, 1974 to
+    2229 in the last frame; one grid gave 2004 and 2003)."""
     files = isph_io.frame_files(directory)
     dx = isph_io.config_number(directory, "particle_spacing")
 
     def area(path):
         f = isph_io.load_frame(path)
         x = f["position"][f["kind"] == 0]
-        return len(np.unique(np.floor(x / (2 * dx)).astype(np.int64), axis=0))
+        steps = np.arange(GRID_OFFSETS) * 2 * dx / GRID_OFFSETS
+        offsets = np.stack(np.meshgrid(*[steps] * x.shape[1], indexing="ij"), axis=-1).reshape(-1, x.shape[1])
+        return np.mean([len(np.unique(np.floor((x + o) / (2 * dx)).astype(np.int64), axis=0)) for o in offsets])
     return area(files[-1]) / area(files[0])
 
 

@@ -2,7 +2,6 @@
 on the validation runs (tools/validation/runs.py) and listed in one table of docs/validation.md, with the value the
 review measured before the change beside today's. Targets that need the three-scheme dam-break comparison are read
 from the `isph compare` output when one is given (docs/compare.md)."""
-import json
 import os
 import sys
 
@@ -98,6 +97,8 @@ def first_impact(directory, probe="p1"):
     rho = isph_io.config_number(directory, "fluid.density", 1000.0)
     height = 0.3   # the dam-break column of cases/dam_break.yaml (m)
     wet = compare_metrics.wetting_time(t, p, rho * G * height)
+    if wet is None:
+        raise ValueError(f"{directory}: probe {probe} is never wetted (the run ends at t = {t[-1]:.3f} s)")
     scores = compare_metrics.impact_scores(t, p, (wet, wet + IMPACT_WINDOW))
     log = isph_io.log(directory)
     return {"peak": scores["peak_pa"], "peak_time": scores["peak_time_s"], "impulse": scores["impulse_pa_s"],
@@ -119,17 +120,15 @@ def fall_beside_wall(directory, face=0.0):
 
 def compare_noise(compare_dir):
     """ISPH / WCSPH temporal noise per probe from an `isph compare` metrics.json, or None."""
-    path = os.path.join(compare_dir, "metrics.json") if compare_dir else ""
-    if not path or not os.path.exists(path):
+    m = isph_io.optional_json(compare_dir, "metrics.json")
+    if m is None:
         return None
-    with open(path) as f:
-        m = json.load(f)
     runs = m.get("runs", m)
     isph, wcsph = runs["isph"]["temporal_noise"], runs["wcsph"]["temporal_noise"]
     return {k: isph[k] / wcsph[k] for k in isph}
 
 
-def analyse(out, results, wave_results, compare_dir=None):
+def analyse(out, results, wave_results, compare_dir=None, ensemble=None):
     d = lambda name: os.path.join(out, name)  # noqa: E731
     r = {"fall": fall_beside_wall(d("fall_beside_wall")),
          "penetration": {name: wall_penetration(d(name))
@@ -138,6 +137,7 @@ def analyse(out, results, wave_results, compare_dir=None):
          "kernel_sum": kernel_sum_drift(d("standing_wave_long")),
          "area": {"bore": shifting.occupied_area_growth(d("bore")),
                   "sloshing_violent": shifting.occupied_area_growth(d("sloshing_violent"))},
+         "bulk": {name: kernel_sum_drift(d(name)) for name in ("bore", "sloshing_violent")},
          "collisions": {name: collision_rate(d(name)) for name in ("dam_break_impact", "dam_break_impact_fine")},
          "hydrostatic": results["hydrostatic"]["final"]["l2"],
          "channel": {case: max(e["l2"] for e in results[case]["wendland"]) for case in ("poiseuille", "couette")},
@@ -147,7 +147,8 @@ def analyse(out, results, wave_results, compare_dir=None):
          "solitary_fine": wave_results["solitary_slope_fine"],
          "impact": {name: first_impact(d(name))
                     for name in ("dam_break_impact", "dam_break_impact_fine", "dam_break_impact_dt_half")},
-         "noise": compare_noise(compare_dir)}
+         "noise": compare_noise(compare_dir),
+         "ensemble": ensemble}
     return r
 
 
@@ -186,9 +187,11 @@ def section(r):
          f"| interior kernel sum, standing wave, 0 to {ks['time']:.1f} s | +1.9% drift | {ks['first']:.4f} -> "
          f"{ks['last']:.4f} ({100 * ks['drift']:+.2f}%) | within +-0.5% | "
          f"{_met(abs(ks['drift']) <= KERNEL_SUM_TARGET)} |",
-         f"| fluid area change (2 dx cells holding fluid), bore and violent sloshing, shifting on | +8%, +28% | "
-         f"{100 * (r['area']['bore'] - 1):+.1f}%, {100 * (r['area']['sloshing_violent'] - 1):+.1f}% | within 0.5% | "
-         f"{_met(max(abs(v - 1) for v in r['area'].values()) <= AREA_TARGET)} |",
+         f"| fluid area change, bore and violent sloshing, shifting on: 2 dx cells holding fluid (mean over 64 grid "
+         f"offsets); beside it the interior mean kernel sum (the bulk's volume, not the target's measure) | +8%, +28% "
+         f"| {100 * (r['area']['bore'] - 1):+.1f}%, {100 * (r['area']['sloshing_violent'] - 1):+.1f}% (kernel sum "
+         f"{100 * r['bulk']['bore']['drift']:+.2f}%, {100 * r['bulk']['sloshing_violent']['drift']:+.2f}%) | "
+         f"within 0.5% | {_met(max(abs(v - 1) for v in r['area'].values()) <= AREA_TARGET)} |",
          f"| collisions per fluid particle and step, dam break to 0.6 s (dx = 5, 2.5 mm) | 10-15% of particles | "
          f"{100 * col['dam_break_impact']:.3f}%, {100 * col['dam_break_impact_fine']:.3f}% | below 0.1% | "
          f"{_met(max(col.values()) < COLLISION_TARGET)} |",
@@ -224,11 +227,32 @@ def section(r):
     else:
         L.append("| dam-break wall probes, temporal pressure noise ISPH / WCSPH | 0.5-2.7x | see docs/compare.md | "
                  "at most 0.3 at every probe | see docs/compare.md |")
-    L += [f"| dam-break first-impact peak at p1: dx = 5 -> 2.5 mm, dt -> dt/2 | single-step peak | "
-          f"{base['peak'] / 1e3:.1f} -> {fine['peak'] / 1e3:.1f} kPa ({100 * dx_change:+.0f}%); "
-          f"{base['peak'] / 1e3:.1f} -> {half['peak'] / 1e3:.1f} kPa ({100 * dt_change:+.0f}%) | within 10% both | "
-          f"{_met(abs(dx_change) <= IMPACT_TARGET and abs(dt_change) <= IMPACT_TARGET)} |", ""]
-    L += ["Dam-break first impact at p1 (the 50 ms after the probe is wetted, scored by `tools/compare_metrics.py`):", "",
+    ens = r.get("ensemble")
+    if ens:
+        # The means of the ensembles decide (single runs scatter by about 40%); met if both changes of the means are
+        # within the target, whatever their standing errors (stated beside them).
+        st = ens["settings"]
+        m = {k: st[k]["peak"]["mean"] / 1e3 for k in ("dx5", "dx2.5", "dt_half")}
+        cdx, cdt = ens["dx"]["peak"], ens["dt"]["peak"]
+        L += [f"| dam-break first-impact peak at p1, mean of {st['dx5']['peak']['n']}, {st['dx2.5']['peak']['n']} and "
+              f"{st['dt_half']['peak']['n']} runs (`tools/impact_ensemble`): dx = 5 -> 2.5 mm, dt -> dt/2 | "
+              f"single-step peak | {m['dx5']:.1f} -> {m['dx2.5']:.1f} kPa ({100 * cdx['change']:+.0f}% +- "
+              f"{100 * cdx['se']:.0f}%); {m['dx5']:.1f} -> {m['dt_half']:.1f} kPa ({100 * cdt['change']:+.0f}% +- "
+              f"{100 * cdt['se']:.0f}%) | within 10% both | "
+              f"{_met(abs(cdx['change']) <= IMPACT_TARGET and abs(cdt['change']) <= IMPACT_TARGET)} |", ""]
+    else:
+        L += [f"| dam-break first-impact peak at p1 (single runs): dx = 5 -> 2.5 mm, dt -> dt/2 | single-step peak | "
+              f"{base['peak'] / 1e3:.1f} -> {fine['peak'] / 1e3:.1f} kPa ({100 * dx_change:+.0f}%); "
+              f"{base['peak'] / 1e3:.1f} -> {half['peak'] / 1e3:.1f} kPa ({100 * dt_change:+.0f}%) | within 10% both | "
+              f"{_met(abs(dx_change) <= IMPACT_TARGET and abs(dt_change) <= IMPACT_TARGET)} |", ""]
+    if ens:
+        from . import impact_ensemble  # here, not at the top: impact_ensemble imports this module
+        L += ["The first-impact ensembles (`tools/impact_ensemble`, tools/validation/impact_ensemble.py: the members "
+              "of a setting differ only in the PPE tolerance, pressure_solver.rtol = 1e-8 (1 + 0.015 k); each "
+              "scored as below, over the 50 ms after p1 is wetted):", ""]
+        L += impact_ensemble.table(ens) + [""]
+    L += ["Dam-break first impact at p1 in the single runs of this page (the 50 ms after the probe is wetted, scored "
+          "by `tools/compare_metrics.py`):", "",
           "| run | dx (mm) | mean dt (s) | wetted at (s) | peak (kPa) | peak at (s) | impulse (Pa s) |",
           "|---|---|---|---|---|---|---|"]
     for name, v in im.items():

@@ -224,15 +224,18 @@ def wavemaker_section(r, runs, out, image_rel):
           f" The period is reproduced (within {100 * max(abs(q['T_error']) for q in wm['gauges'].values()):.1f}%). "
           f"Next to the paddle (g0, 0.5 m) the height is {nr['H']:.4f} m "
           f"({100 * (nr['H'] / w['height'] - 1):+.1f}%): the paddle makes the wave it should, and the wave then "
-          "loses height as it travels away from it, steadily with distance (docs/theory.md measures it with twelve "
-          "gauges: about 5% of H per metre with shifting, 3% without). Refining to dx = 1/80 m (4 particles per "
+          "loses height as it travels away from it, steadily with distance (docs/theory.md measured it with twelve "
+          "gauges at the old force limit: about 5% of H per metre with shifting, 3% without). Refining to dx = 1/80 "
+          "m (4 particles per "
           f"wave height) recovers {100 * (fine['gauges']['g2']['H'] - wm['gauges']['g2']['H']) / w['height']:.1f}% "
           "of H at g2. The same wave in a periodic flume (next section) does not lose height in time, so the loss "
-          "is not a damping of travelling waves by the scheme as such. Most of the loss is the compaction of the "
-          "surface layer, which no term of the default scheme holds: with the density-invariance source in the "
-          "surface band (`pressure_solver.surface_band: compression`, not the default) the same run measured -6.1, "
-          "-12.5 and -7.9% at g2, g3, g4 (2026-12-17; docs/theory.md, \"The surface band\", says what it costs "
-          "elsewhere and why it is not the default). The case was not tuned to meet the target.", ""]
+          "is not a damping of travelling waves by the scheme as such. The loss depends on the time step, which the "
+          "force limit sets here: with `time.force_number` 0.25 (the default until 2026-12-17) the same run "
+          "measured -16.9, -24.9 and -24.7% at g2, g3, g4, with 0.0625 -1.0, +4.6 and +3.7% (docs/theory.md, \"The "
+          "force limit and the wave height\"). At 0.25 the compaction of the surface layer was the other part: "
+          "with the density-invariance source in the surface band (`pressure_solver.surface_band: compression`, "
+          "not the default) that run measured -6.1, -12.5 and -7.9% (docs/theory.md, \"The surface band\"). The "
+          "case was not tuned to meet the target.", ""]
     L += _beach_wall(wm["penetration"], r["tank_penetration"])
     return L + _run_time(runs, out, "wavemaker", "wavemaker_fine")
 
@@ -452,7 +455,7 @@ def _shifting_order(off, on):
                     "nn_min": "nearest neighbour, smallest (dx)", "nn_p01": "nearest neighbour, 1st percentile (dx)"}[m]
             L.append(f"| {label} | t = {a['time']:.2f} s | {name} | {fmt.format(a[m])} | {fmt.format(b[m])} |")
     for label, key in (("bore", "bore_area"), ("violent sloshing", "violent_area")):
-        L.append(f"| {label} | last / first | area of the 2 dx cells holding fluid | {off[key]:.3f} | {on[key]:.3f} |")
+        L.append(f"| {label} | last / first | area of the 2 dx cells holding fluid (mean over 64 grid offsets) | {off[key]:.3f} | {on[key]:.3f} |")
     return L
 
 
@@ -504,8 +507,9 @@ def _shifting_decision(off, on):
             f"without, {on['bore_area']:.3f} and {on['violent_area']:.3f} with shifting. The target of the "
             f"ISPH-core issue, an area change within {100 * AREA_TARGET:.1f}% with shifting on, is "
             f"{met(on['bore_area'])} for the bore and {met(on['violent_area'])} for the violent sloshing (the "
-            "measure counts 2 dx cells holding fluid, so splashes and a spreading bore front add cells without any "
-            "change of volume: it bounds the volume error from above). The bore front speed is "
+            "measure counts 2 dx cells holding fluid, averaged over 64 positions of the grid, so splashes, a "
+            "spreading bore front and a surface longer and more ragged than the initial block's add cells without "
+            "any change of volume: it bounds the volume error from above). The bore front speed is "
             f"{100 * bo['speed_error']:+.1f}% (off) and {100 * bn['speed_error']:+.1f}% (on) of Stoker's; the peak "
             f"wall pressures of the violent sloshing change by factors of {min(ratio):.2f} to {max(ratio):.2f}; the "
             f"standing wave's period is {100 * so['error']:+.2f}% (off) and {100 * sn['error']:+.2f}% (on) of "
