@@ -27,6 +27,9 @@ using System = ParticleSystem<2>;
 
 constexpr double dx = 0.01;
 constexpr double length = 0.3;  // 30 x 30 particles
+// dt such that D = A h |u| dt moves the deep particles by up to 0.068 dx (measured), below the cap of 0.1 dx: the
+// test sees the Fickian shift, not its cap.
+constexpr double dt = 1e-3;
 
 /// The block [0, 0.3]^2 with every particle displaced by a uniform random offset of up to 0.15 dx per
 /// coordinate (fixed seed), all moving with the uniform velocity u0; neighbours and free surface current.
@@ -55,6 +58,15 @@ struct DisorderedBlock {
     isph::detect_free_surface(s, c.free_surface, surface);
     start = s.particles.position;
   }
+
+  /// One shift of every particle, with the neighbour list of the present (start) positions.
+  void shift() {
+    s.refresh_neighbours();
+    isph::shift_particles(s, surface.normal, dt, c.shifting);
+  }
+
+  /// Where particle i went in the shift.
+  Vec<2> moved(std::size_t i) const { return s.particles.position[i] - start[i]; }
 
   /// Farther than two supports from every side: the support holds no surface particle and no cut.
   bool deep(std::size_t i) const {
@@ -92,22 +104,17 @@ struct DisorderedBlock {
   }
 };
 
-// dt such that D = A h |u| dt moves the deep particles by up to 0.068 dx (measured), below the cap of 0.1 dx: the
-// test sees the Fickian shift, not its cap.
-constexpr double dt = 1e-3;
-
 }  // namespace
 
 TEST_CASE("shifting makes a disordered block more uniform, moves surface neighbours only along the surface",
           "[shifting]") {
   DisorderedBlock b("tangential");
   const double spread_before = b.deep_kernel_sum_spread();
-  b.s.refresh_neighbours();  // the shift reads the neighbour list at the start positions
-  isph::shift_particles(b.s, b.surface.normal, dt, b.c.shifting);
+  b.shift();
 
   int n_near = 0, n_moved_deep = 0;
   for (std::size_t i = 0; i < b.s.n_owned(); ++i) {
-    const Vec<2> dr = b.s.particles.position[i] - b.start[i];
+    const Vec<2> dr = b.moved(i);
     // The cap of the shift (max_shift dx) holds for every particle.
     REQUIRE(dr.norm() <= b.c.shifting.max_shift * dx * (1.0 + 1e-12));
     if (b.touches_surface(i)) {
@@ -134,14 +141,12 @@ TEST_CASE("shifting makes a disordered block more uniform, moves surface neighbo
 TEST_CASE("free_surface: none leaves the surface particles in place and every other shift as it was", "[shifting]") {
   DisorderedBlock tangential("tangential"), none("none");
   REQUIRE(tangential.s.n_owned() == none.s.n_owned());
-  tangential.s.refresh_neighbours();
-  none.s.refresh_neighbours();
-  isph::shift_particles(tangential.s, tangential.surface.normal, dt, tangential.c.shifting);
-  isph::shift_particles(none.s, none.surface.normal, dt, none.c.shifting);
+  tangential.shift();
+  none.shift();
   int n_surface = 0;
   for (std::size_t i = 0; i < none.s.n_owned(); ++i) {
-    const Vec<2> dr_none = none.s.particles.position[i] - none.start[i];
-    const Vec<2> dr_tangential = tangential.s.particles.position[i] - tangential.start[i];
+    const Vec<2> dr_none = none.moved(i);
+    const Vec<2> dr_tangential = tangential.moved(i);
     if (none.s.particles.free_surface[i]) {
       ++n_surface;
       REQUIRE(dr_none.norm() == 0.0);
@@ -163,16 +168,14 @@ TEST_CASE("speed_floor: fluid at rest is shifted as if it moved at f times the l
     DisorderedBlock moving("tangential"), resting("tangential");
     moving.c.shifting.speed_floor = resting.c.shifting.speed_floor = f;
     for (std::size_t i = 1; i < resting.s.n_owned(); ++i) resting.s.particles.velocity[i] = Vec<2>::Zero();
-    moving.s.refresh_neighbours();
-    resting.s.refresh_neighbours();
-    isph::shift_particles(moving.s, moving.surface.normal, dt, moving.c.shifting);
-    isph::shift_particles(resting.s, resting.surface.normal, dt, resting.c.shifting);
+    moving.shift();
+    resting.shift();
     int n_deep = 0;
     for (std::size_t i = 1; i < resting.s.n_owned(); ++i) {
       if (!resting.deep(i)) continue;
       ++n_deep;
-      const Vec<2> dr_moving = moving.s.particles.position[i] - moving.start[i];
-      const Vec<2> dr_resting = resting.s.particles.position[i] - resting.start[i];
+      const Vec<2> dr_moving = moving.moved(i);
+      const Vec<2> dr_resting = resting.moved(i);
       INFO("f = " << f << ", particle at (" << resting.start[i].transpose() << ")");
       REQUIRE(dr_moving.norm() > 1e-4 * dx);
       REQUIRE((dr_resting - f * dr_moving).norm() <= 1e-12 * dx);

@@ -26,11 +26,15 @@ double shift_particles(ParticleSystem<Dim>& s, const std::vector<Vec<Dim>>& norm
   // alone, fluid that is strained while it moves slowly is hardly shifted, and its lattice follows the strain: at
   // the foot of the collapsing dam-break column (dx = 5 mm) the rows close to 0.78 dx by t = 0.4 s, and pairs there
   // make 45% of all collisions to t = 0.6 s (docs/theory.md, "The shifting speed floor").
-  double fastest = 0.0;
+  // Without a floor (the default) neither the pass nor the reduction is needed; f is the same on every process.
+  double floor = 0.0;
+  if (parameters.speed_floor > 0.0) {
+    double fastest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : fastest)
-  for (std::int64_t i = 0; i < n; ++i)
-    if (is_fluid(p.kind[i])) fastest = std::max(fastest, p.velocity[i].norm());
-  const double floor = parameters.speed_floor * s.comm.max(fastest);
+    for (std::int64_t i = 0; i < n; ++i)
+      if (is_fluid(p.kind[i])) fastest = std::max(fastest, p.velocity[i].norm());
+    floor = parameters.speed_floor * s.comm.max(fastest);
+  }
 
   // Pass 1: the shift of every fluid particle, from the positions before any particle moves.
 #pragma omp parallel for schedule(static) reduction(max : largest)
