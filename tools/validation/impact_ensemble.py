@@ -2,8 +2,8 @@
 from run to run is about 40% of its mean, docs/theory.md), so whether it converges with dx and dt is decided
 between the means of several runs per setting, with their standard errors.
 
-Members of a setting differ only in the PPE tolerance, pressure_solver.rtol = RTOL0 (1 + RTOL_STEP k), k = 0..n-1:
-every solve is as accurate as the default's (a 1-2% change of the stopping threshold), but some stop one Krylov
+Members of a setting differ only in the PPE tolerance, pressure_solver.rtol = RTOL0 (1 + RTOL_STEP k), k = 0..n-1
+(tools/validation/runs.py, round-off members): every solve is as accurate as the default's, but some stop one Krylov
 iteration earlier or later, and the flow, which is chaotic at the impact, takes that difference to a different
 impact. Member 0 is the default run.
 """
@@ -15,8 +15,7 @@ import numpy as np
 
 from . import isph_io, runs, targets
 
-RTOL0 = 1e-8       # pressure_solver.rtol of the case (the default)
-RTOL_STEP = 0.015  # relative step of rtol between members
+RTOL0, RTOL_STEP = runs.RTOL0, runs.RTOL_STEP
 END = ["--set", "time.end=0.5", "--set", "output.probe_interval=0", "--set", "output.frames=false"]
 # The settings of the convergence target (tools/validation/runs.py IMPACT_RUNS, to t = 0.5 s: p1 is wetted by
 # 0.44 s in every run so far, and the window is IMPACT_WINDOW = 50 ms), and the members per setting.
@@ -32,9 +31,7 @@ def members(sizes=None):
     out = []
     for name, note, args, n in sorted(SETTINGS, key=lambda s: s[0] != "dx2.5"):
         for k in range((sizes or {}).get(name, n)):
-            rtol = RTOL0 * (1.0 + RTOL_STEP * k)
-            out.append(runs.Run(f"{name}_{k:02d}", CASE, END + args + ["--set", f"pressure_solver.rtol={rtol:.6g}"],
-                                note=note))
+            out.append(runs.Run(f"{name}_{k:02d}", CASE, END + args + runs.rtol_args(k), note=note))
     return out
 
 

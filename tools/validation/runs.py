@@ -1,5 +1,6 @@
 """The validation runs: which case, at which settings, into which directory; run them on a pool of processes."""
 import os
+import re
 import subprocess
 import sys
 import time
@@ -33,6 +34,39 @@ class Run:
             return f"'{a}'" if any(c in a for c in " []{},") else a
         return " ".join(quote(a) for a in ["build/isph", "run", self.case, "--out", f"{out}/{self.name}",
                                             *self.args])
+
+
+# Round-off members: a run repeated with its PPE tolerance 1.5% and 3% looser, pressure_solver.rtol = RTOL0 (1 +
+# RTOL_STEP k). Every solve is as accurate as the default's, but some stop one Krylov iteration earlier or later,
+# and the flow carries that difference on: where the particles' disorder is chaotic (shifting in waves, impacts) a
+# measure scatters from member to member, and the spread says how far one run can be trusted (docs/theory.md, "Run-
+# to-run scatter"). Member 0 is the run itself.
+RTOL0 = 1e-8       # pressure_solver.rtol of the case files (the default)
+RTOL_STEP = 0.015  # relative step of rtol between members
+ROUNDOFF_MEMBERS = 2   # besides the run itself, for the runs whose measures scatter (below)
+
+
+def rtol_args(k):
+    """The isph arguments of round-off member k (k = 0: the default tolerance)."""
+    return ["--set", f"pressure_solver.rtol={RTOL0 * (1.0 + RTOL_STEP * k):.6g}"]
+
+
+def roundoff_members(run, n=ROUNDOFF_MEMBERS):
+    """Members 1..n of `run`, named <name>_r<k>."""
+    return [Run(f"{run.name}_r{k}", run.case, run.args + rtol_args(k), note=f"{run.note}; round-off member {k}")
+            for k in range(1, n + 1)]
+
+
+def member_directories(out, name, n=ROUNDOFF_MEMBERS):
+    """The output directories of run `name` and of its round-off members that finished (summary.json): outputs of
+    an older tools/validate without members give the run alone."""
+    names = [name] + [f"{name}_r{k}" for k in range(1, n + 1)]
+    return [os.path.join(out, m) for m in names if os.path.exists(os.path.join(out, m, "summary.json"))]
+
+
+def base_name(name):
+    """The run a round-off member belongs to (the name itself for a run)."""
+    return re.sub(r"_r[0-9]+$", "", name)
 
 
 # The water-wave cases (tools/validation/waves.py), each run as its case file is.
@@ -78,6 +112,8 @@ SOLITARY_FINE = ["--set", "particle_spacing=0.005"]
 
 def wave_runs():
     runs = [Run(name, f"cases/{name}.yaml", note="the case file as it is") for name in WAVE_RUNS]
+    # The wave heights of the wavemaker and of the periodic wave scatter from run to run by several percent.
+    runs += [m for r in runs if r.name in ("wavemaker", "progressive_wave") for m in roundoff_members(r)]
     runs.append(Run("wavemaker_fine", "cases/wavemaker.yaml", WAVEMAKER_FINE, note="dx = 1/80 m"))
     runs.append(Run("solitary_slope_fine", "cases/solitary_slope.yaml", SOLITARY_FINE, note="dx = 5 mm"))
     runs += [Run(name, case, args, note="shifting study: " + name.rsplit("_", 1)[1])
@@ -94,7 +130,7 @@ def group_of(run):
         return "waves"
     if run.name in ("standing_wave", "hydrostatic"):
         return run.name
-    if run.name == "standing_wave_long":
+    if base_name(run.name) == "standing_wave_long":
         return "standing_wave"
     if run.name in [name for name, _, _, _ in IMPACT_RUNS]:
         return "impact"
@@ -133,12 +169,14 @@ def _channel_and_still_runs():
     # Ten periods of the standing wave (the ISPH-core issue's targets: kernel-sum drift over 10 s, period and decay
     # over 10 periods of T = 1.148 s).
     runs.append(Run("standing_wave_long", "cases/standing_wave.yaml", STANDING_LONG, note="ten periods"))
+    # Its odd-mode decay rate scatters from run to run by about its own size.
+    runs += roundoff_members(runs[-1])
     runs.append(Run("hydrostatic", "cases/hydrostatic.yaml",
                     ["--set", "time.end=10", "--set", "time.output_interval=0.5"], note="run for 10 s"))
     # Longest first (measured wall times on one core, roughly): L/80 channels, standing wave, hydrostatic. The wave
     # cases come after these (all_runs), the longest (wavemaker, 150 s) first.
     order = {"standing_wave_long": -1, "poiseuille_80": 0, "couette_80": 1, "standing_wave": 2, "hydrostatic": 3}
-    runs.sort(key=lambda r: order.get(r.name, 10))
+    runs.sort(key=lambda r: order.get(base_name(r.name), 10))
     return runs
 
 

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 from scipy.spatial import cKDTree
 
-from . import isph_io, shifting, standing_wave
+from . import isph_io, runs, shifting, standing_wave
 
 G = 9.81
 
@@ -141,8 +141,9 @@ def analyse(out, results, wave_results, compare_dir=None, ensemble=None):
          "collisions": {name: collision_rate(d(name)) for name in ("dam_break_impact", "dam_break_impact_fine")},
          "hydrostatic": results["hydrostatic"]["final"]["l2"],
          "channel": {case: max(e["l2"] for e in results[case]["wendland"]) for case in ("poiseuille", "couette")},
-         "standing": standing_wave_long(d("standing_wave_long")),
-         "wavemaker": {name: g["H_error"] for name, g in wave_results["wavemaker"]["gauges"].items()},
+         "standing": [standing_wave_long(m) for m in runs.member_directories(out, "standing_wave_long")],
+         "wavemaker": {name: [m["gauges"][name]["H_error"] for m in wave_results["members"]["wavemaker"]]
+                       for name in wave_results["wavemaker"]["gauges"]},
          "solitary": wave_results["solitary_slope"],
          "solitary_fine": wave_results["solitary_slope_fine"],
          "impact": {name: first_impact(d(name))
@@ -156,12 +157,20 @@ def _met(ok):
     return "**met**" if ok else "not met"
 
 
+def _members(values, fmt):
+    """The mean of a measure over a run and its round-off members, with the members' values: "mean (a, b, c)"."""
+    text = fmt(float(np.mean(values)))
+    return text if len(values) == 1 else f"{text} ({', '.join(fmt(v) for v in values)})"
+
+
 def section(r):
     """The table of the ISPH-core targets: today's value, the value the review measured before, met or not."""
     pen = r["penetration"]
     worst_pen = max(pen.values())
     ks = r["kernel_sum"]
-    st = r["standing"]
+    st = r["standing"]   # the run and its round-off members
+    st_mean = {q: float(np.mean([m[q] for m in st])) for q in ("wall_error", "odd_error", "gamma")}
+    nu_k2 = st[0]["gamma_viscous"]
     im = r["impact"]
     base, fine, half = im["dam_break_impact"], im["dam_break_impact_fine"], im["dam_break_impact_dt_half"]
     dx_change = fine["peak"] / base["peak"] - 1.0
@@ -171,12 +180,16 @@ def section(r):
     excursion_change = so_fine["wet_excursion_over_d"] / so["wet_excursion_over_d"] - 1.0
     crest_error = so["crest_height"] / so["H"] - 1.0
     width_error = so["width"] / so["width_theory"] - 1.0
-    wm = r["wavemaker"]
+    wm = r["wavemaker"]   # per gauge, the run's and its round-off members' height errors
+    wm_mean = {name: float(np.mean(v)) for name, v in wm.items()}
+    pct = lambda v: f"{100 * v:+.1f}%"  # noqa: E731
     col = r["collisions"]
     L = ["## Targets of the ISPH-core issue", "",
          "Each target of the issue, measured on the runs of this page (the runs `fall_beside_wall`, "
          "`standing_wave_long` and `dam_break_impact*` are listed in [Run times](#run-times)), with the value the "
-         "review measured before the change. \"Met\" is decided by the number in this row alone.", "",
+         "review measured before the change. \"Met\" is decided by the number in this row alone. Where a run "
+         "was repeated with its PPE tolerance 1.5% and 3% looser (round-off members, tools/validation/runs.py) "
+         "the row gives the mean and, in brackets, the run's and the members' values; the mean decides.", "",
          "| quantity | before | now | target | |", "|---|---|---|---|---|",
          f"| inviscid fall beside a vertical wall, first column (t = {r['fall']['time']:.2f} s) | 0.76 g | "
          f"{r['fall']['first']:.4f} g (other columns {r['fall']['others']:.4f} g) | g within 1% | "
@@ -202,15 +215,17 @@ def section(r):
          f"| channel flows with the default kernel (Wendland C2), largest L2 at L/40: Poiseuille, Couette | 4.05% | "
          f"{100 * r['channel']['poiseuille']:.2f}%, {100 * r['channel']['couette']:.2f}% | below 0.5% | "
          f"{_met(max(r['channel'].values()) < CHANNEL_TARGET)} |",
-         f"| standing wave, period over 10 periods vs second order ({st['T2']:.4f} s): wall gauge, odd mode | "
-         f"+1.07% (vs linear) | {100 * st['wall_error']:+.2f}%, {100 * st['odd_error']:+.2f}% | within 0.5% | "
-         f"{_met(max(abs(st['wall_error']), abs(st['odd_error'])) <= PERIOD_TARGET)} |",
-         f"| standing wave, odd-mode decay rate over 10 periods (1/s; < 0 is growth) | 8.8e-4 | {st['gamma']:+.2e} "
-         f"| within 2x of 2 nu k^2 = {st['gamma_viscous']:.1e} | "
-         f"{_met(st['gamma_viscous'] / DECAY_FACTOR <= st['gamma'] <= DECAY_FACTOR * st['gamma_viscous'])} |",
+         f"| standing wave, period over 10 periods vs second order ({st[0]['T2']:.4f} s): wall gauge; odd mode | "
+         f"+1.07% (vs linear) | {_members([m['wall_error'] for m in st], lambda v: f'{100 * v:+.2f}%')}; "
+         f"{_members([m['odd_error'] for m in st], lambda v: f'{100 * v:+.2f}%')} | within 0.5% | "
+         f"{_met(max(abs(st_mean['wall_error']), abs(st_mean['odd_error'])) <= PERIOD_TARGET)} |",
+         f"| standing wave, odd-mode decay rate over 10 periods (1/s; < 0 is growth) | 8.8e-4 | "
+         f"{_members([m['gamma'] for m in st], lambda v: f'{v:+.2e}')} "
+         f"| within 2x of 2 nu k^2 = {nu_k2:.1e} | "
+         f"{_met(nu_k2 / DECAY_FACTOR <= st_mean['gamma'] <= DECAY_FACTOR * nu_k2)} |",
          "| wavemaker H at 2, 3, 4 wavelengths vs the Biesel target | -16, -22, -28% | "
-         + ", ".join(f"{100 * v:+.1f}%" for v in wm.values())
-         + f" | within 3% at all three | {_met(max(abs(v) for v in wm.values()) <= WAVEMAKER_TARGET)} |",
+         + "; ".join(f"{name} {_members(v, pct)}" for name, v in wm.items())
+         + f" | within 3% at all three | {_met(max(abs(v) for v in wm_mean.values()) <= WAVEMAKER_TARGET)} |",
          f"| solitary wave on 1:19.85, H/d = 0.1: crest at the shape gauge, width at half height | -2.4%, -14% | "
          f"{100 * crest_error:+.1f}%, {100 * width_error:+.1f}% | within 2% and 5% | "
          f"{_met(abs(crest_error) <= SOLITARY_CREST_TARGET and abs(width_error) <= SOLITARY_WIDTH_TARGET)} |",

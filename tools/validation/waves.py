@@ -5,7 +5,7 @@ import os
 
 import numpy as np
 
-from . import isph_io, neighbours
+from . import isph_io, neighbours, runs
 
 G = 9.81
 
@@ -492,6 +492,11 @@ def analyse(out):
          "sloshing": analyse_sloshing(os.path.join(out, "sloshing")),
          "sloshing_violent": analyse_violent(os.path.join(out, "sloshing_violent")),
          "bore": analyse_bore(os.path.join(out, "bore"))}
+    # The round-off members of the two cases whose wave heights scatter from run to run (runs.py): every finished
+    # member, the run itself first.
+    r["members"] = {"wavemaker": [analyse_wavemaker(m) for m in runs.member_directories(out, "wavemaker")],
+                    "progressive_wave": [analyse_progressive(m)
+                                         for m in runs.member_directories(out, "progressive_wave")]}
     # For comparison with the beaches: how close fluid gets to the flat, lattice-aligned tank walls.
     r["tank_penetration"] = {"bore": tank_penetration(os.path.join(out, "bore"), BORE["length"]),
                              "sloshing_violent": tank_penetration(os.path.join(out, "sloshing_violent"),

@@ -142,6 +142,10 @@ def plot_all(out, r, image_dir):
 # The document
 
 
+def _member_names(name):
+    return [f"{name}_r{k}" for k in range(1, waves.runs.ROUNDOFF_MEMBERS + 1)]
+
+
 def _run_time(runs, out, name, *more):
     """The run's time and the commands of the run `name` (and of the runs `more`)."""
     seconds = next((x.seconds for x in runs if x.name == name), float("nan"))
@@ -159,9 +163,16 @@ def summary_section(r):
                  f"{q['H']:.4f} m ({100 * q['H_error']:+.1f}%) | {status(abs(q['H_error']) < 0.05)} |")
     L.append("| Wavemaker | period at g2..g4, target 1.2 s | reported | " +
              ", ".join(f"{q['T']:.3f} s" for q in wm["gauges"].values()) + " | |")
+    members = r["members"]["wavemaker"]
+    if len(members) > 1:
+        L.append("| Wavemaker | H at g2..g4, mean of the run and its round-off members | reported | " +
+                 ", ".join(f"{100 * np.mean([m['gauges'][n]['H_error'] for m in members]):+.1f}%"
+                           for n in wm["gauges"]) + " | |")
     pw = r["progressive_wave"]
-    L.append(f"| Progressive wave, periodic flume | height change over {pw['periods']:.0f} periods | within 3% | "
-             f"{100 * pw['change']:+.1f}% | {status(pw['pass'])} |")
+    changes = [m["change"] for m in r["members"]["progressive_wave"]]
+    L.append(f"| Progressive wave, periodic flume | height change over {pw['periods']:.0f} periods (mean of the run "
+             f"and its round-off members) | within 3% | {_mean_and_values(changes)} | "
+             f"{status(abs(np.mean(changes)) < waves.PROGRESSIVE_H_TARGET)} |")
     L.append(f"| Progressive wave, periodic flume | omega vs linear theory | reported | {100 * pw['omega_error']:+.2f}% | |")
     L.append(f"| Solitary wave | speed s1..s3 vs sqrt(g (d + H)) = {so['c_theory']:.4f} m/s | reported | "
              f"{so['speed']:.4f} m/s ({100 * so['speed_error']:+.1f}%) | |")
@@ -218,9 +229,19 @@ def wavemaker_section(r, runs, out, image_rel):
     for label, res in (("1/60 (the case)", wm), ("1/80", fine)):
         L.append(f"| {label} | " + " | ".join(f"{q['H']:.4f} m ({100 * q['H_error']:+.1f}%)"
                                               for q in res["gauges"].values()) + " |")
+    members = r["members"]["wavemaker"]
+    if len(members) > 1:
+        L += ["", "Round-off members (the same run with the PPE tolerance 1.5% and 3% looser, tools/validation/"
+              "runs.py): how far the heights of one run can be trusted.", "",
+              "| run | " + " | ".join(f"H at {n}" for n in wm["gauges"]) + " |", "|---|" + "---|" * len(wm["gauges"])]
+        for k, m in enumerate(members):
+            L.append(f"| {'the case' if k == 0 else f'member {k}'} | " + " | ".join(
+                f"{100 * q['H_error']:+.1f}%" for q in m["gauges"].values()) + " |")
+        L.append("| mean | " + " | ".join(f"{100 * np.mean([m['gauges'][n]['H_error'] for m in members]):+.1f}%"
+                                          for n in wm["gauges"]) + " |")
     miss = [n for n, q in wm["gauges"].items() if abs(q["H_error"]) >= 0.05]
-    L += ["", f"Target: H within 5% at the gauges 2-4 wavelengths from the paddle: {status(wm['pass'])}"
-          + (f" (missed at {', '.join(miss)})." if miss else ".") +
+    L += ["", f"Target: H within 5% at the gauges 2-4 wavelengths from the paddle, in the case's run: "
+          f"{status(wm['pass'])}" + (f" (missed at {', '.join(miss)})." if miss else ".") +
           f" The period is reproduced (within {100 * max(abs(q['T_error']) for q in wm['gauges'].values()):.1f}%). "
           f"Next to the paddle (g0, 0.5 m) the height is {nr['H']:.4f} m "
           f"({100 * (nr['H'] / w['height'] - 1):+.1f}%): the paddle makes the wave it should, and the wave then "
@@ -232,12 +253,19 @@ def wavemaker_section(r, runs, out, image_rel):
           "is not a damping of travelling waves by the scheme as such. The loss depends on the time step, which the "
           "force limit sets here: with `time.force_number` 0.25 (the default until 2026-12-17) the same run "
           "measured -16.9, -24.9 and -24.7% at g2, g3, g4, with 0.0625 -1.0, +4.6 and +3.7% (docs/theory.md, \"The "
-          "force limit and the wave height\"). At 0.25 the compaction of the surface layer was the other part: "
+          "force limit and the wave height\"; single runs, which scatter as the round-off members above do). "
+          "At 0.25 the compaction of the surface layer was the other part: "
           "with the density-invariance source in the surface band (`pressure_solver.surface_band: compression`, "
           "not the default) that run measured -6.1, -12.5 and -7.9% (docs/theory.md, \"The surface band\"). The "
           "case was not tuned to meet the target.", ""]
     L += _beach_wall(wm["penetration"], r["tank_penetration"])
-    return L + _run_time(runs, out, "wavemaker", "wavemaker_fine")
+    return L + _run_time(runs, out, "wavemaker", *_member_names("wavemaker"), "wavemaker_fine")
+
+
+def _mean_and_values(values):
+    """Percentages: the mean, then the values of the run and its round-off members in brackets."""
+    text = f"{100 * np.mean(values):+.1f}%"
+    return text if len(values) == 1 else text + " (" + ", ".join(f"{100 * v:+.1f}%" for v in values) + ")"
 
 
 def progressive_section(r, runs, out, image_rel):
@@ -263,11 +291,19 @@ def progressive_section(r, runs, out, image_rel):
          f"| decay rate of |A_R| (least squares; < 0 is growth) | {pw['gamma']:+.4f} 1/s |",
          f"| largest |A_L| | {1000 * pw['left_max']:.1f} mm |",
          f"| omega vs linear theory | {pw['omega']:.4f} rad/s ({100 * pw['omega_error']:+.2f}%) |",
-         f"| mean level after 1 s | {1000 * pw['mean_level']:+.1f} mm |", "",
-         f"Target: the height kept within 3% over the run (the wavemaker's target): {100 * pw['change']:+.1f}%, "
-         f"{status(pw['pass'])}. The first-period amplitude is below the case's a because the initial surface is "
-         "carved from the lattice (a particle is kept when its cell centre lies below the wave).", ""]
-    return L + _run_time(runs, out, "progressive_wave")
+         f"| mean level after 1 s | {1000 * pw['mean_level']:+.1f} mm |"]
+    members = r["members"]["progressive_wave"]
+    changes = [m["change"] for m in members]
+    if len(members) > 1:
+        L += [f"| height change, the run and its {len(members) - 1} round-off members (PPE tolerance 1.5%, 3% "
+              f"looser) | " + ", ".join(f"{100 * c:+.1f}%" for c in changes) + " |",
+              "| decay rate, the same runs | " + ", ".join(f"{m['gamma']:+.4f}" for m in members) + " 1/s |"]
+    passed = abs(np.mean(changes)) < waves.PROGRESSIVE_H_TARGET
+    L += ["", f"Target: the height kept within 3% over the run (the wavemaker's target): {_mean_and_values(changes)}"
+          f" (the mean over the members decides), {status(passed)}. The first-period amplitude is below the case's a "
+          "because the initial surface is carved from the lattice (a particle is kept when its cell centre lies below "
+          "the wave).", ""]
+    return L + _run_time(runs, out, "progressive_wave", *_member_names("progressive_wave"))
 
 
 def solitary_section(r, runs, out, image_rel):
@@ -468,7 +504,7 @@ def _shifting_effects(off, on):
          "| flow | measure | shifting off | shifting on | target |", "|---|---|---|---|---|",
          f"| standing wave, dx = 0.02 m (the ctest `standing_wave_coarse`) | period vs linear theory | "
          f"{100 * so['error']:+.2f}% | {100 * sn['error']:+.2f}% | within 2% |",
-         f"| standing wave, dx = 0.02 m | odd-mode amplitude, periods 1-3 (m) | "
+         "| standing wave, dx = 0.02 m | odd-mode amplitude, periods 1-3 (m) | "
          + ", ".join(f"{x:.4f}" for x in so["odd_amplitudes"]) + " | "
          + ", ".join(f"{x:.4f}" for x in sn["odd_amplitudes"]) + " | (0.1 m initially) |",
          f"| standing wave, dx = 0.02 m | fitted amplitude decay rate gamma (1/s; < 0: growth) | "
