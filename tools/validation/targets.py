@@ -119,13 +119,20 @@ def fall_beside_wall(directory, face=0.0):
 
 
 def compare_noise(compare_dir):
-    """ISPH / WCSPH temporal noise per probe from an `isph compare` metrics.json, or None."""
-    m = isph_io.optional_json(compare_dir, "metrics.json")
-    if m is None:
+    """ISPH / WCSPH temporal noise per probe from an `isph compare` metrics.json, or None; with the round-off
+    members' comparisons too where they exist (compare_dir/r<k>/metrics.json: tools/compare.py on an ISPH run with
+    pressure_solver.rtol from runs.rtol_args(k) and the same WCSPH run), a list of the ratios, the run's first."""
+    if not compare_dir:
         return None
-    runs = m.get("runs", m)
-    isph, wcsph = runs["isph"]["temporal_noise"], runs["wcsph"]["temporal_noise"]
-    return {k: isph[k] / wcsph[k] for k in isph}
+    found = []
+    for sub in [""] + [f"r{k}" for k in range(1, runs.ROUNDOFF_MEMBERS + 1)]:
+        m = isph_io.optional_json(os.path.join(compare_dir, sub), "metrics.json")
+        if m is None:
+            continue
+        by_scheme = m.get("runs", m)
+        isph, wcsph = by_scheme["isph"]["temporal_noise"], by_scheme["wcsph"]["temporal_noise"]
+        found.append({k: isph[k] / wcsph[k] for k in isph})
+    return found or None
 
 
 def analyse(out, results, wave_results, compare_dir=None, ensemble=None):
@@ -235,10 +242,11 @@ def section(r):
          f"{so['wet_excursion_over_d']:.3f}, {so_fine['wet_excursion_over_d']:.3f}, {100 * excursion_change:+.1f}%) | "
          f"within 5% | {_met(abs(runup_change) <= RUNUP_TARGET)} |"]
     if r["noise"] is not None:
-        ratios = r["noise"]
+        members = r["noise"]   # the run's ratios per probe, then its round-off members'
+        mean = {k: float(np.mean([m[k] for m in members])) for k in members[0]}
         L.append("| dam-break wall probes, temporal pressure noise ISPH / WCSPH (docs/compare.md) | 0.5-2.7x | "
-                 + ", ".join(f"{k} {v:.2f}" for k, v in ratios.items())
-                 + f" | at most {NOISE_TARGET} at every probe | {_met(max(ratios.values()) <= NOISE_TARGET)} |")
+                 + ", ".join(f"{k} {_members([m[k] for m in members], lambda v: f'{v:.2f}')}" for k in mean)
+                 + f" | at most {NOISE_TARGET} at every probe | {_met(max(mean.values()) <= NOISE_TARGET)} |")
     else:
         L.append("| dam-break wall probes, temporal pressure noise ISPH / WCSPH | 0.5-2.7x | see docs/compare.md | "
                  "at most 0.3 at every probe | see docs/compare.md |")
