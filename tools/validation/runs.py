@@ -51,17 +51,28 @@ def rtol_args(k):
     return ["--set", f"pressure_solver.rtol={RTOL0 * (1.0 + RTOL_STEP * k):.6g}"]
 
 
+def member_names(name, n=ROUNDOFF_MEMBERS):
+    """The names of members 1..n of run `name`: <name>_r<k>."""
+    return [f"{name}_r{k}" for k in range(1, n + 1)]
+
+
 def roundoff_members(run, n=ROUNDOFF_MEMBERS):
-    """Members 1..n of `run`, named <name>_r<k>."""
-    return [Run(f"{run.name}_r{k}", run.case, run.args + rtol_args(k), note=f"{run.note}; round-off member {k}")
-            for k in range(1, n + 1)]
+    """Members 1..n of `run`."""
+    return [Run(member, run.case, run.args + rtol_args(k), note=f"{run.note}; round-off member {k}")
+            for k, member in enumerate(member_names(run.name, n), start=1)]
 
 
 def member_directories(out, name, n=ROUNDOFF_MEMBERS):
     """The output directories of run `name` and of its round-off members that finished (summary.json): outputs of
     an older tools/validate without members give the run alone."""
-    names = [name] + [f"{name}_r{k}" for k in range(1, n + 1)]
-    return [os.path.join(out, m) for m in names if os.path.exists(os.path.join(out, m, "summary.json"))]
+    return [os.path.join(out, m) for m in [name] + member_names(name, n)
+            if os.path.exists(os.path.join(out, m, "summary.json"))]
+
+
+def mean_and_values(values, fmt):
+    """A measure over a run and its round-off members as text: "mean (a, b, c)", or the value of a run alone."""
+    text = fmt(float(sum(values) / len(values)))
+    return text if len(values) == 1 else f"{text} ({', '.join(fmt(v) for v in values)})"
 
 
 def base_name(name):

@@ -125,7 +125,8 @@ def compare_noise(compare_dir):
     if not compare_dir:
         return None
     found = []
-    for sub in [""] + [f"r{k}" for k in range(1, runs.ROUNDOFF_MEMBERS + 1)]:
+    # the members' comparisons are in subdirectories r1, r2, ... (docs/compare.md)
+    for sub in [""] + [m.rsplit("_", 1)[1] for m in runs.member_names("isph")]:
         m = isph_io.optional_json(os.path.join(compare_dir, sub), "metrics.json")
         if m is None:
             continue
@@ -162,12 +163,6 @@ def analyse(out, results, wave_results, compare_dir=None, ensemble=None):
 
 def _met(ok):
     return "**met**" if ok else "not met"
-
-
-def _members(values, fmt):
-    """The mean of a measure over a run and its round-off members, with the members' values: "mean (a, b, c)"."""
-    text = fmt(float(np.mean(values)))
-    return text if len(values) == 1 else f"{text} ({', '.join(fmt(v) for v in values)})"
 
 
 def section(r):
@@ -223,15 +218,15 @@ def section(r):
          f"{100 * r['channel']['poiseuille']:.2f}%, {100 * r['channel']['couette']:.2f}% | below 0.5% | "
          f"{_met(max(r['channel'].values()) < CHANNEL_TARGET)} |",
          f"| standing wave, period over 10 periods vs second order ({st[0]['T2']:.4f} s): wall gauge; odd mode | "
-         f"+1.07% (vs linear) | {_members([m['wall_error'] for m in st], lambda v: f'{100 * v:+.2f}%')}; "
-         f"{_members([m['odd_error'] for m in st], lambda v: f'{100 * v:+.2f}%')} | within 0.5% | "
+         f"+1.07% (vs linear) | {runs.mean_and_values([m['wall_error'] for m in st], lambda v: f'{100 * v:+.2f}%')}; "
+         f"{runs.mean_and_values([m['odd_error'] for m in st], lambda v: f'{100 * v:+.2f}%')} | within 0.5% | "
          f"{_met(max(abs(st_mean['wall_error']), abs(st_mean['odd_error'])) <= PERIOD_TARGET)} |",
          f"| standing wave, odd-mode decay rate over 10 periods (1/s; < 0 is growth) | 8.8e-4 | "
-         f"{_members([m['gamma'] for m in st], lambda v: f'{v:+.2e}')} "
+         f"{runs.mean_and_values([m['gamma'] for m in st], lambda v: f'{v:+.2e}')} "
          f"| within 2x of 2 nu k^2 = {nu_k2:.1e} | "
          f"{_met(nu_k2 / DECAY_FACTOR <= st_mean['gamma'] <= DECAY_FACTOR * nu_k2)} |",
          "| wavemaker H at 2, 3, 4 wavelengths vs the Biesel target | -16, -22, -28% | "
-         + "; ".join(f"{name} {_members(v, pct)}" for name, v in wm.items())
+         + "; ".join(f"{name} {runs.mean_and_values(v, pct)}" for name, v in wm.items())
          + f" | within 3% at all three | {_met(max(abs(v) for v in wm_mean.values()) <= WAVEMAKER_TARGET)} |",
          f"| solitary wave on 1:19.85, H/d = 0.1: crest at the shape gauge, width at half height | -2.4%, -14% | "
          f"{100 * crest_error:+.1f}%, {100 * width_error:+.1f}% | within 2% and 5% | "
@@ -245,7 +240,7 @@ def section(r):
         members = r["noise"]   # the run's ratios per probe, then its round-off members'
         mean = {k: float(np.mean([m[k] for m in members])) for k in members[0]}
         L.append("| dam-break wall probes, temporal pressure noise ISPH / WCSPH (docs/compare.md) | 0.5-2.7x | "
-                 + ", ".join(f"{k} {_members([m[k] for m in members], lambda v: f'{v:.2f}')}" for k in mean)
+                 + ", ".join(f"{k} {runs.mean_and_values([m[k] for m in members], lambda v: f'{v:.2f}')}" for k in mean)
                  + f" | at most {NOISE_TARGET} at every probe | {_met(max(mean.values()) <= NOISE_TARGET)} |")
     else:
         L.append("| dam-break wall probes, temporal pressure noise ISPH / WCSPH | 0.5-2.7x | see docs/compare.md | "

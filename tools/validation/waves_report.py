@@ -8,6 +8,7 @@ import numpy as np
 from report_helpers import FIGURE_STYLE, commands_block, pyplot, save, status
 
 from . import isph_io, waves
+from .runs import mean_and_values, member_names
 
 # ---------------------------------------------------------------------------------------------------------------
 # Plots
@@ -142,8 +143,9 @@ def plot_all(out, r, image_dir):
 # The document
 
 
-def _member_names(name):
-    return [f"{name}_r{k}" for k in range(1, waves.runs.ROUNDOFF_MEMBERS + 1)]
+def _wavemaker_means(members):
+    """Per gauge, the mean height error of the wavemaker's run and its round-off members."""
+    return {n: float(np.mean([m["gauges"][n]["H_error"] for m in members])) for n in members[0]["gauges"]}
 
 
 def _run_time(runs, out, name, *more):
@@ -166,8 +168,7 @@ def summary_section(r):
     members = r["members"]["wavemaker"]
     if len(members) > 1:
         L.append("| Wavemaker | H at g2..g4, mean of the run and its round-off members | reported | " +
-                 ", ".join(f"{100 * np.mean([m['gauges'][n]['H_error'] for m in members]):+.1f}%"
-                           for n in wm["gauges"]) + " | |")
+                 ", ".join(f"{100 * v:+.1f}%" for v in _wavemaker_means(members).values()) + " | |")
     pw = r["progressive_wave"]
     changes = [m["change"] for m in r["members"]["progressive_wave"]]
     L.append(f"| Progressive wave, periodic flume | height change over {pw['periods']:.0f} periods (mean of the run "
@@ -237,8 +238,7 @@ def wavemaker_section(r, runs, out, image_rel):
         for k, m in enumerate(members):
             L.append(f"| {'the case' if k == 0 else f'member {k}'} | " + " | ".join(
                 f"{100 * q['H_error']:+.1f}%" for q in m["gauges"].values()) + " |")
-        L.append("| mean | " + " | ".join(f"{100 * np.mean([m['gauges'][n]['H_error'] for m in members]):+.1f}%"
-                                          for n in wm["gauges"]) + " |")
+        L.append("| mean | " + " | ".join(f"{100 * v:+.1f}%" for v in _wavemaker_means(members).values()) + " |")
     miss = [n for n, q in wm["gauges"].items() if abs(q["H_error"]) >= 0.05]
     L += ["", f"Target: H within 5% at the gauges 2-4 wavelengths from the paddle, in the case's run: "
           f"{status(wm['pass'])}" + (f" (missed at {', '.join(miss)})." if miss else ".") +
@@ -259,13 +259,12 @@ def wavemaker_section(r, runs, out, image_rel):
           "not the default) that run measured -6.1, -12.5 and -7.9% (docs/theory.md, \"The surface band\"). The "
           "case was not tuned to meet the target.", ""]
     L += _beach_wall(wm["penetration"], r["tank_penetration"])
-    return L + _run_time(runs, out, "wavemaker", *_member_names("wavemaker"), "wavemaker_fine")
+    return L + _run_time(runs, out, "wavemaker", *member_names("wavemaker"), "wavemaker_fine")
 
 
 def _mean_and_values(values):
-    """Percentages: the mean, then the values of the run and its round-off members in brackets."""
-    text = f"{100 * np.mean(values):+.1f}%"
-    return text if len(values) == 1 else text + " (" + ", ".join(f"{100 * v:+.1f}%" for v in values) + ")"
+    """Percentages over the run and its round-off members: "mean (a, b, c)"."""
+    return mean_and_values(values, lambda v: f"{100 * v:+.1f}%")
 
 
 def progressive_section(r, runs, out, image_rel):
@@ -303,7 +302,7 @@ def progressive_section(r, runs, out, image_rel):
           f" (the mean over the members decides), {status(passed)}. The first-period amplitude is below the case's a "
           "because the initial surface is carved from the lattice (a particle is kept when its cell centre lies below "
           "the wave).", ""]
-    return L + _run_time(runs, out, "progressive_wave", *_member_names("progressive_wave"))
+    return L + _run_time(runs, out, "progressive_wave", *member_names("progressive_wave"))
 
 
 def solitary_section(r, runs, out, image_rel):
