@@ -119,6 +119,7 @@ void IsphScheme<Dim>::compute_ppe_sources(double dt) {
   const double depth = case_.free_surface.surface_offset * s_.dx;
   const double alpha = case_.pressure_solver.density_relaxation;
   const bool band_compression = case_.pressure_solver.surface_band == "compression";
+  const bool drift_remainder = case_.pressure_solver.drift_remainder;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (!is_fluid(p.kind[i])) continue;
@@ -143,9 +144,33 @@ void IsphScheme<Dim>::compute_ppe_sources(double dt) {
       if (!surface_.near_surface[i] || (band_compression && error > 0.0))
         ppe_input_.source[i] = alpha * s_.rho0 * error / (dt * dt);
     }
+    if (drift_remainder && !p.free_surface[i])
+      ppe_input_.source[i] += s_.rho0 * drift_remainder_of(i, dt) / (lattice_kernel_sum_ * dt * dt);
   }
   // A neighbour's Dirichlet value is read through its ghost copy too.
   s_.halo().update(ppe_input_.dirichlet, s_.n_owned());
+}
+
+template <int Dim>
+double IsphScheme<Dim>::drift_remainder_of(std::int64_t i, double dt) const {
+  // From this midpoint to the next the particles move by dt u^{n+1} (the two half drifts). The PPE's divergence is
+  // the first-order change of the kernel sum, dC_i = -dt div(u); the rest, R_i = sum_j of drift_remainder_pair
+  // (about (dt^2 / 2) sum_j V_j (u_ij . grad)^2 W_ij), is the straight-line step's error in volume: a
+  // divergence-free linear flow maps an area by det(I + dt grad u) = 1 + dt^2 (omega^2 - s^2) in 2D (s the strain
+  // rate, omega the rotation rate), so irrotational flow such as a wave's is compressed, and so is the fluid under
+  // particle-scale velocity noise; it compacts by O(dt) over a run (docs/theory.md, "The drift's remainder").
+  // With R_i / (C0 dt) added to the divergence the projection aims for, the kernel sum is kept to second order.
+  // u* stands in for u^{n+1}: they differ by the pressure's correction, which R_i sees only at second order.
+  const auto& p = s_.particles;
+  const auto& u = ppe_input_.u_star;
+  const Vec<Dim> xi = p.position[i];
+  double remainder = 0.0;
+  for (auto k = s_.neighbours().begin(i); k < s_.neighbours().end(i); ++k) {
+    const std::int32_t j = s_.neighbours().index[k];
+    const PairGeometry<Dim> pair(s_.kernel, xi, p.position[j]);
+    remainder += drift_remainder_pair(s_.kernel, pair, s_.volume(j), Vec<Dim>(dt * (u[i] - u[j])));
+  }
+  return remainder;
 }
 
 template <int Dim>

@@ -65,6 +65,8 @@ class IsphScheme : public Scheme<Dim> {
  private:
   /// The Dirichlet pressure of every surface particle and the density-invariance source of every interior one.
   void compute_ppe_sources(double dt);
+  /// R_i, the kernel sum's change over the coming drift beyond its first-order term (pressure_solver.drift_remainder).
+  double drift_remainder_of(std::int64_t i, double dt) const;
 
   struct Stages {
     StageLog::Stage neighbours, free_surface, predict, assemble, solve, correct, advance, shift;

@@ -329,6 +329,55 @@ TEST_CASE("divergence (1-9) of a linear velocity field equals its trace", "[oper
   check_linear_divergence<3>();
 }
 
+namespace {
+
+/// The drift's remainder (pressure_solver.drift_remainder) of a uniform velocity gradient G on the lattice. The
+/// drift maps the lattice by M = I + dt G, and a lattice mapped by M has the kernel sum C0 / det M up to the
+/// lattice-sum error, and its first-order change is -m trace(dt G) (m = lattice_moment), so sum_j of
+/// drift_remainder_pair should be C0 (1 / det M - 1) + m trace(dt G): for a traceless G positive for a strain
+/// (det M = 1 - (dt s)^2: a straight step along a strain compresses) and negative for a rotation (det M = 1 +
+/// (dt omega)^2: a straight step leaves the circle outwards); for a dilation it checks that the first-order term
+/// is taken out.
+template <int Dim>
+void check_drift_remainder() {
+  const double dx = 0.01, dt_rate = 0.05;  // dt s = dt omega = 0.05: a particle moves 0.05 of its distance
+  // h = 3 dx: lattice sums close to their integrals. At the default h = 1.3 dx the lattice's own anisotropy
+  // shows (the remainder is +17.5% of C0 (1 / det M - 1) for the strain and -3.6% for the rotation in 2D; 1.2%
+  // and 0.2% at h = 2 dx): a property of the lattice sum, which the scheme's R_i carries as it is.
+  const isph::Kernel<Dim> kernel(isph::KernelType::wendland_c2, 3.0 * dx);
+  const double volume = std::pow(dx, Dim), c0 = isph::lattice_kernel_sum(kernel, dx);
+  const double m = lattice_moment(kernel, dx);
+  const Mat<Dim> dilation = dt_rate * Mat<Dim>::Identity();
+  Mat<Dim> strain = Mat<Dim>::Zero(), rotation = Mat<Dim>::Zero();
+  strain(0, 0) = dt_rate;
+  strain(1, 1) = -dt_rate;
+  rotation(0, 1) = -dt_rate;
+  rotation(1, 0) = dt_rate;
+  for (const Mat<Dim>& dt_gradient : {strain, rotation, dilation}) {
+    double remainder = 0.0;
+    for_each_lattice_vector(kernel, dx, [&](const Vec<Dim>& r) {
+      const PairGeometry<Dim> pair(kernel, r, Vec<Dim>::Zero());
+      remainder += isph::drift_remainder_pair(kernel, pair, volume, Vec<Dim>(dt_gradient * r));
+    });
+    const double expected =
+        c0 * (1.0 / (Mat<Dim>::Identity() + dt_gradient).determinant() - 1.0) + m * dt_gradient.trace();
+    std::printf("dimension %d: drift remainder %.6e, C0 (1 / det M - 1) + m trace(dt G) = %.6e\n", Dim, remainder,
+                expected);
+    // 1%: the lattice sum's error in C0 / det M at h = 3 dx, measured 0.13% (2D) and 0.24% (3D) for the strain,
+    // 0.03% and 0.01% for the rotation, 0.54% and 0.14% for the dilation; a sign error would be 200% off, and the
+    // dilation's first-order term left in some 1400%.
+    CHECK(std::abs(remainder - expected) < 0.01 * std::abs(expected));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("drift remainder of a uniform velocity gradient is the lattice's kernel-sum change under det(I + dt G)",
+          "[operators]") {
+  check_drift_remainder<2>();
+  check_drift_remainder<3>();
+}
+
 // ---------------------------------------------------------------------------------------------------------------
 // Convergence. Periodic unit boxes with periodic fields: no particle has a cut support, so the observed error is
 // the interior truncation error. Resolutions dx = 1/n, 1/2n, 1/4n at fixed h/dx = 1.3 (default kernel).

@@ -101,6 +101,8 @@ struct Case {
     /// the density-invariance source in the surface band (fluid particles with a surface neighbour):
     /// "compression" (where C_i > C0 only) or "none"
     std::string surface_band = "none";
+    /// the drift's nonlinear remainder of the kernel sum, predicted and cancelled in the source (isph_scheme.cpp)
+    bool drift_remainder = false;
   } pressure_solver;
 
   struct Collision {

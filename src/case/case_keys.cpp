@@ -185,6 +185,14 @@ void declare_keys(V& v, Case& c) {
             "`compression` makes a standing wave grow twice as fast and a dam break's particles diverge faster "
             "between runs, so it is not the default (docs/theory.md, \"The surface band\")."},
            c.pressure_solver.surface_band, {"compression", "none"});
+  v.boolean({"pressure_solver", "drift_remainder",
+             "Add to the source what the step's drift would compact beyond its linear term: each interior "
+             "particle's kernel sum after moving its pairs by dt u*, minus its value and first-order change, so "
+             "that the projected velocity expands the fluid by what the straight-line drift compresses it (second "
+             "order in dt). Off by default: it cuts the compaction without the density source (+1.9% to +0.5% in "
+             "11.5 s of standing wave) but the waves grow faster with it (docs/theory.md, \"The drift's "
+             "remainder\")."},
+            c.pressure_solver.drift_remainder);
 
   // The weakly compressible schemes (wcsph and riemann) share the equation of state, the sound speed, the laminar
   // viscosity and the acoustic time-step limit; artificial viscosity and delta-SPH are WCSPH's own dissipation.

@@ -39,6 +39,16 @@ struct PairGeometry {
   double laplacian_factor(double eta2) const { return r_ij.dot(grad) / (r * r + eta2); }
 };
 
+/// A pair's share of the kernel sum's change when the pair separates by `step` (dt u_ij over a drift), beyond the
+/// first-order term that the divergence (1-9) accounts for: V_j [W(|r_ij + step|) - W_ij - step . grad_i W_ij].
+/// Summed over j it is about (dt^2 / 2) sum_j V_j (u_ij . grad)^2 W_ij; for a uniform velocity gradient it is the
+/// kernel sum's answer to det(I + dt grad u) != 1 (pressure_solver.drift_remainder, docs/theory.md).
+template <int Dim>
+double drift_remainder_pair(const Kernel<Dim>& kernel, const PairGeometry<Dim>& pair, double volume_j,
+                            const Vec<Dim>& step) {
+  return volume_j * (kernel.value((pair.r_ij + step).norm()) - pair.w - step.dot(pair.grad));
+}
+
 /// eta^2 of eqs. (1-7) and (1-8).
 inline double laplacian_eta2(double h) { return 0.01 * h * h; }
 

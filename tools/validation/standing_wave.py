@@ -85,6 +85,36 @@ def decay_rate(t, e, period):
     return float(_refine(lambda g: _harmonic_fit(t, e, omega, g)[0], gammas, res))
 
 
+def wave_energy(directory, rho=1000.0, length=2.0):
+    """(t, E) of every frame: the wave's energy per unit width, the fluid's kinetic energy plus
+    (rho g / 2) int (eta - mean eta)^2 dx, eta the top of each column two particle spacings wide (its highest fluid
+    centre + dx / 2). Unlike one mode's amplitude it is not moved by the exchange of energy between the modes of
+    this steep wave (k a = 0.31); its rate scatters between round-off members about as much as the odd mode's
+    (docs/theory.md, "The wave's energy"), so that scatter is the flow's, not the measure's."""
+    dx = isph_io.config_number(directory, "particle_spacing")
+    n_columns = int(round(length / (2.0 * dx)))
+    times, energies = [], []
+    for path in isph_io.frame_files(directory):
+        f = isph_io.load_frame(path, ("position", "velocity", "kind", "mass"))
+        fluid = f["kind"] == 0
+        x, u, m = f["position"][fluid], f["velocity"][fluid], f["mass"][fluid]
+        kinetic = 0.5 * float(np.sum(m * np.sum(u * u, axis=1)))
+        column = np.clip((x[:, 0] / (2.0 * dx)).astype(int), 0, n_columns - 1)
+        top = np.full(n_columns, -np.inf)
+        np.maximum.at(top, column, x[:, 1])
+        eta = top + 0.5 * dx
+        potential = 0.5 * rho * G * float(np.sum((eta - eta.mean()) ** 2)) * 2.0 * dx
+        times.append(f["time"])
+        energies.append(kinetic + potential)
+    return np.array(times), np.array(energies)
+
+
+def energy_decay_rate(t, energy):
+    """The amplitude decay rate from the wave energy: E ~ exp(-2 gamma t), gamma = -(1/2) d ln E / dt by a least
+    squares line through ln E (viscous theory: gamma = 2 nu k^2)."""
+    return float(-0.5 * np.polyfit(t, np.log(energy), 1)[0])
+
+
 def _per_period(t, e, period, n_periods=PERIODS):
     """Crest, trough, half height and first-harmonic amplitude in each window [(n-1) T, n T], with linear theory
     at the window's centre."""

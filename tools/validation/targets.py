@@ -83,7 +83,11 @@ def standing_wave_long(directory, periods=10):
     T_wall = standing_wave.fitted_period(t[span], e[span])
     T_odd = standing_wave.fitted_period(t[span], odd[span])
     gamma = standing_wave.decay_rate(t[span], odd[span], T_odd)
-    return {"T2": T2, "T_wall": T_wall, "T_odd": T_odd, "wall_error": T_wall / T2 - 1.0, "odd_error": T_odd / T2 - 1.0,
+    te, energy = standing_wave.wave_energy(directory)
+    in_span = te <= periods * T2 + 1e-12
+    return {"gamma_energy": standing_wave.energy_decay_rate(te[in_span], energy[in_span]),
+            "energy_start": float(energy[0]), "energy_end": float(energy[in_span][-1]),
+            "T2": T2, "T_wall": T_wall, "T_odd": T_odd, "wall_error": T_wall / T2 - 1.0, "odd_error": T_odd / T2 - 1.0,
             "gamma": gamma, "gamma_viscous": 2.0 * standing_wave.NU * standing_wave.K ** 2, "end": float(t[-1])}
 
 
@@ -171,7 +175,7 @@ def section(r):
     worst_pen = max(pen.values())
     ks = r["kernel_sum"]
     st = r["standing"]   # the run and its round-off members
-    st_mean = {q: float(np.mean([m[q] for m in st])) for q in ("wall_error", "odd_error", "gamma")}
+    st_mean = {q: float(np.mean([m[q] for m in st])) for q in ("wall_error", "odd_error", "gamma", "gamma_energy")}
     nu_k2 = st[0]["gamma_viscous"]
     im = r["impact"]
     base, fine, half = im["dam_break_impact"], im["dam_break_impact_fine"], im["dam_break_impact_dt_half"]
@@ -221,8 +225,10 @@ def section(r):
          f"+1.07% (vs linear) | {runs.mean_and_values([m['wall_error'] for m in st], lambda v: f'{100 * v:+.2f}%')}; "
          f"{runs.mean_and_values([m['odd_error'] for m in st], lambda v: f'{100 * v:+.2f}%')} | within 0.5% | "
          f"{_met(max(abs(st_mean['wall_error']), abs(st_mean['odd_error'])) <= PERIOD_TARGET)} |",
-         f"| standing wave, odd-mode decay rate over 10 periods (1/s; < 0 is growth) | 8.8e-4 | "
-         f"{runs.mean_and_values([m['gamma'] for m in st], lambda v: f'{v:+.2e}')} "
+         f"| standing wave, odd-mode decay rate over 10 periods (1/s; < 0 is growth); beside it the rate from the "
+         f"wave energy, -(1/2) d ln E / dt | 8.8e-4 | "
+         f"{runs.mean_and_values([m['gamma'] for m in st], lambda v: f'{v:+.2e}')}; from the energy "
+         f"{runs.mean_and_values([m['gamma_energy'] for m in st], lambda v: f'{v:+.2e}')} "
          f"| within 2x of 2 nu k^2 = {nu_k2:.1e} | "
          f"{_met(nu_k2 / DECAY_FACTOR <= st_mean['gamma'] <= DECAY_FACTOR * nu_k2)} |",
          "| wavemaker H at 2, 3, 4 wavelengths vs the Biesel target | -16, -22, -28% | "
