@@ -6,6 +6,7 @@ from . import isph_io, reference
 
 G = 9.81
 DEPTH = 1.0          # still-water depth H (m)
+LENGTH = 2.0         # tank length (m): the first mode cos(pi x) spans it
 AMPLITUDE = 0.1      # initial surface elevation 0.1 cos(pi x) (m)
 K = np.pi            # wavenumber (1/m): wavelength 2 m
 NU = 1.0e-6          # kinematic viscosity of the case (m^2/s)
@@ -85,7 +86,7 @@ def decay_rate(t, e, period):
     return float(_refine(lambda g: _harmonic_fit(t, e, omega, g)[0], gammas, res))
 
 
-def wave_energy(directory, rho=1000.0, length=2.0):
+def wave_energy(directory, rho=1000.0, length=LENGTH):
     """(t, E) of every frame: the wave's energy per unit width, the fluid's kinetic energy plus
     (rho g / 2) int (eta - mean eta)^2 dx, eta the top of each column two particle spacings wide (its highest fluid
     centre + dx / 2). Unlike one mode's amplitude it is not moved by the exchange of energy between the modes of

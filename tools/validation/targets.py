@@ -175,7 +175,7 @@ def section(r):
     worst_pen = max(pen.values())
     ks = r["kernel_sum"]
     st = r["standing"]   # the run and its round-off members
-    st_mean = {q: float(np.mean([m[q] for m in st])) for q in ("wall_error", "odd_error", "gamma", "gamma_energy")}
+    st_mean = {q: float(np.mean([m[q] for m in st])) for q in ("wall_error", "odd_error", "gamma")}
     nu_k2 = st[0]["gamma_viscous"]
     im = r["impact"]
     base, fine, half = im["dam_break_impact"], im["dam_break_impact_fine"], im["dam_break_impact_dt_half"]
