@@ -27,6 +27,7 @@
 #include "solvers/riemann_scheme.hpp"
 #include "solvers/time_step.hpp"
 #include "solvers/wcsph_scheme.hpp"
+#include "system/fluid_energy.hpp"
 #include "system/particle_checks.hpp"
 #include "system/particle_system.hpp"
 
@@ -180,9 +181,10 @@ class Simulation {
   void log_step(double dt, const StepReport& r, double step_seconds) {
     ksp_total_ += r.ksp_iterations;
     ksp_max_ = std::max(ksp_max_, r.ksp_iterations);
+    const FluidEnergy energy = fluid_energy(system_);
     outputs_->log_step({state_.step, state_.time, dt, r.ksp_iterations, r.ksp_residual, n_fluid_,
                         system_.comm.sum(r.n_surface), step_seconds, system_.comm.sum(r.n_collisions),
-                        system_.comm.sum(r.n_wall_contacts)});
+                        system_.comm.sum(r.n_wall_contacts), energy.kinetic, energy.potential});
   }
 
   void delete_outside(std::int64_t removed) {

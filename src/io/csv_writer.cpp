@@ -15,17 +15,25 @@ namespace isph {
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns, bool active, bool append)
     : path_(path) {
   if (!active) return;
+  std::string header;
+  for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
   if (append) {
+    // A restart continues the file only if it has this run's columns (a frame written by a version with other
+    // log.csv columns, or a case with other probes, would otherwise get rows that do not match the header). An
+    // empty or missing file is started afresh.
+    std::string existing;
+    if (std::ifstream in(path); in) std::getline(in, existing);
+    if (!existing.empty() && existing != header)
+      throw IoError(path + ": its columns '" + existing + "' are not this run's '" + header +
+                    "'; restart into a new directory (--out) or with the case that wrote it");
     file_ = std::fopen(path.c_str(), "a");
     if (!file_) throw IoError(path + ": cannot open for appending: " + std::strerror(errno));
+    if (existing.empty()) check(std::fputs((header + "\n").c_str(), file_) >= 0);
     return;
   }
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw IoError(path + ": cannot open for writing: " + std::strerror(errno));
-  std::string header;
-  for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
-  header += "\n";
-  check(std::fputs(header.c_str(), file_) >= 0);
+  check(std::fputs((header + "\n").c_str(), file_) >= 0);
 }
 
 CsvWriter::~CsvWriter() {

@@ -12,7 +12,8 @@ class CsvWriter {
  public:
   CsvWriter() = default;
   /// Open (truncate) `path` and write the header; `active` false makes every call a no-op (non-root ranks).
-  /// With `append`, an existing file is continued instead (a restart; see keep_rows).
+  /// With `append`, an existing file is continued instead (a restart; see keep_rows), provided its header is this
+  /// one (an IoError naming the file otherwise); a missing or empty file gets the header.
   CsvWriter(const std::string& path, const std::vector<std::string>& columns, bool active, bool append = false);
 
   /// Rewrite the CSV file at `path` keeping the header and the rows whose first column is below `limit` (or equal

@@ -37,7 +37,7 @@ RunOutputs<Dim>::RunOutputs(const std::string& dir, const Case& c, const Particl
   if (has_groups_) force_csv_ = CsvWriter(dir + "/forces.csv", with_time(wall_force_columns(s)), root, restart);
   log_csv_ = CsvWriter(dir + "/log.csv",
                        {"step", "time", "dt", "ksp_iterations", "ksp_residual", "n_fluid", "n_surface", "step_seconds",
-                        "n_collisions", "n_wall_contacts"},
+                        "n_collisions", "n_wall_contacts", "kinetic_energy", "potential_energy"},
                        root, restart);
 }
 
@@ -68,7 +68,8 @@ template <int Dim>
 void RunOutputs<Dim>::log_step(const StepLogRow& r) {
   log_csv_.row({static_cast<double>(r.step), r.time, r.dt, static_cast<double>(r.ksp_iterations), r.ksp_residual,
                 static_cast<double>(r.n_fluid), static_cast<double>(r.n_surface), r.step_seconds,
-                static_cast<double>(r.n_collisions), static_cast<double>(r.n_wall_contacts)});
+                static_cast<double>(r.n_collisions), static_cast<double>(r.n_wall_contacts), r.kinetic_energy,
+                r.potential_energy});
 }
 
 template <int Dim>

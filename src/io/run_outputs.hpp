@@ -34,6 +34,7 @@ struct StepLogRow {
   std::int64_t n_fluid = 0, n_surface = 0;
   double step_seconds = 0.0;
   std::int64_t n_collisions = 0, n_wall_contacts = 0;
+  double kinetic_energy = 0.0, potential_energy = 0.0;
 };
 
 template <int Dim>

@@ -59,14 +59,39 @@ def check_schema(directory):
         if not os.path.exists(os.path.join(directory, name)):
             fail(f"{name} missing in {directory}")
     header = ",".join(isph_io.log(directory))
-    if header != "step,time,dt,ksp_iterations,ksp_residual,n_fluid,n_surface,step_seconds,n_collisions,n_wall_contacts":
+    if header != ("step,time,dt,ksp_iterations,ksp_residual,n_fluid,n_surface,step_seconds,n_collisions,"
+                  "n_wall_contacts,kinetic_energy,potential_energy"):
         fail(f"log.csv header is '{header}'")
+    check_energy_columns(directory)
     summary = isph_io.summary(directory)
     for key in ("case", "scheme", "n_particles", "steps", "sim_time", "wall_seconds", "ksp_iterations",
                 "stage_seconds", "isph_version"):
         if key not in summary:
             fail(f"summary.json lacks '{key}'")
     print(f"schema ok: {len(frames(directory))} frames")
+
+
+def fluid_energy(directory, frame):
+    """Kinetic and potential energy of a frame's fluid, as log.csv defines them (docs/output.md)."""
+    fluid = frame["kind"] == 0
+    m, u, r = frame["mass"][fluid], frame["velocity"][fluid], frame["position"][fluid]
+    g = np.array(isph_io.config_value(directory, "gravity"), dtype=float)
+    return 0.5 * np.sum(m * np.sum(u * u, axis=1)), -np.sum(m * (r @ g))
+
+
+def check_energy_columns(directory):
+    """log.csv's energies are those of the particles: at the last frame's step they match the frame's fluid."""
+    last = isph_io.load_frame(frames(directory)[-1], isph_io.FIELDS + ("mass",))
+    log = isph_io.log(directory)
+    row = np.nonzero(log["step"] == last["step"])[0]
+    if row.size == 0:
+        return  # the frame at t = 0 has no log row
+    kinetic, potential = fluid_energy(directory, last)
+    for name, value in (("kinetic_energy", kinetic), ("potential_energy", potential)):
+        logged = log[name][row[0]]
+        # 1e-9 of the total: the two sums differ only in their order of summation (and the frame's float64 data).
+        if not abs(logged - value) <= 1e-9 * (abs(kinetic) + abs(potential)):
+            fail(f"log.csv {name} {logged!r} at step {last['step']}, the frame's fluid has {value!r}")
 
 
 def at_rest(directory, depth):
@@ -192,6 +217,19 @@ def check_dam_break(directory, x_wall):
     log = isph_io.log(directory)
     print(f"{len(files)} frames, {n_fluid} fluid particles conserved, front {fronts[0]:.3f} -> {fronts[-1]:.3f} m, "
           f"{len(log['step'])} steps, max KSP iterations {int(log['ksp_iterations'].max())}")
+    # Energy: the tank's walls are at rest and the fluid is viscous, so its mechanical energy can only fall below
+    # its start (the column at rest, E0 = its potential energy). The step is symplectic, so its own energy error is
+    # a bounded oscillation, not a drift: measured at dx = 0.02 m, the largest excess of E over E0 is 0.16% of the
+    # potential energy gravity has released by the end. The bound is 1% of it, six times that oscillation: an
+    # excess beyond it is energy the scheme creates, which no wall or viscosity here can supply.
+    _, e0 = fluid_energy(directory, isph_io.load_frame(files[0], isph_io.FIELDS + ("mass",)))
+    energy = log["kinetic_energy"] + log["potential_energy"]
+    released = e0 - log["potential_energy"].min()
+    excess = (energy - e0).max()
+    print(f"energy: E0 {e0:.3f}, largest excess {excess:.3f} = {excess / released:.2%} of the {released:.3f} released")
+    if not excess <= 0.01 * released:
+        fail(f"the fluid's energy rose {excess:.3f} above its start, more than 1% of the {released:.3f} gravity "
+             f"released: an energy source")
 
 
 def lattice_box(block, dx):

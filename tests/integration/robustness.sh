@@ -55,6 +55,16 @@ restart)
   grep -q "restarted from .*frame_000006.h5" "$work/b2.log" || { echo "FAIL: not restarted from frame 6"; cat "$work/b2.log"; exit 1; }
   frames_identical "$work/a" "$work/b" frame_000006.h5 frame_000009.h5 frame_000012.h5
   cmp "$work/a/probes.csv" "$work/b/probes.csv" && echo "probes.csv identical"
+  # A log.csv with other columns (written by another version) is not continued with rows that do not match it:
+  # the restart stops with the file named, and leaves the frames as they were.
+  cp -r "$work/b" "$work/c"
+  sed -i '1s/,kinetic_energy,potential_energy$//' "$work/c/log.csv"
+  if "$isph" run "$case" --restart "$work/c" "${coarse[@]}" --set time.end=0.7 > "$work/c.log" 2>&1; then
+    echo "FAIL: a restart continued a log.csv with other columns"; exit 1
+  fi
+  grep -q "log.csv: its columns" "$work/c.log" || { echo "FAIL: no message naming log.csv"; cat "$work/c.log"; exit 1; }
+  frames_identical "$work/a" "$work/c" frame_000012.h5
+  echo "a restart onto a log.csv with other columns was refused, naming the file"
   ;;
 sigterm)
   # SIGTERM: the run finishes its step, writes a checkpoint and exits with status 4; a restart completes.
