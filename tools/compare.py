@@ -32,7 +32,7 @@ import numpy as np
 # tools/ is this script's directory, so its modules import directly.
 import compare_metrics
 import report_helpers
-from validation import isph_io
+from validation import energy, isph_io
 
 G = compare_metrics.G
 # The default cut-off, in units of the gravity rate sqrt(g/H): periods shorter than half the gravity time scale
@@ -55,6 +55,8 @@ def run_metrics(directory, depth, rho, h, rest):
     scale = rho * G * depth
     metrics = {"scheme": summary.get("scheme"), "wall_seconds": summary["wall_seconds"], "steps": summary["steps"],
                "mean_dt": summary["sim_time"] / max(summary["steps"], 1)}
+    # The fluid's mechanical energy (log.csv): how much each scheme dissipates, and whether one creates any.
+    metrics["energy"] = energy.energy_budget(directory)
     files = isph_io.frame_files(directory)
     metrics["spatial_noise"] = compare_metrics.spatial_noise(files, h, scale)
     fr = isph_io.load_frame(files[-1])
@@ -153,6 +155,10 @@ def print_table(results, labels):
     at_rest = all(results[l]["at_rest"] for l in labels)
     for key in ["spatial_noise"] + (["hydrostatic_l2"] if at_rest else []) + ["wall_seconds", "steps", "mean_dt"]:
         print(f"{key.replace('_', ' '):32s}" + "".join(f"{results[l][key]:16.4g}" for l in labels))
+    if all(results[l]["energy"] for l in labels):
+        for key, text in (("start_j", "energy at the start (J)"), ("end_j", "energy at the end (J)"),
+                          ("max_excess_j", "energy, largest excess (J)")):
+            print(f"{text:32s}" + "".join(f"{results[l]['energy'][key]:16.4g}" for l in labels))
 
 
 def fluid_depth(run, dx):

@@ -45,6 +45,13 @@ def check_schema(metrics):
             fail(f"{scheme}: a metric is negative or not finite: {m}")
         if m["steps"] < 1:
             fail(f"{scheme}: no steps")
+        # The fluid's energy (log.csv): the tank's walls are at rest, so by the end, past the surge's impact on the
+        # right wall (about 0.45 s), every scheme has lost energy, whatever it dissipates with.
+        e = m.get("energy")
+        if not e or not all(math.isfinite(e[k]) for k in ("start_j", "end_j", "max_excess_j", "released_j")):
+            fail(f"metrics.json: {scheme}.energy missing or not finite: {e}")
+        if not e["end_j"] < e["start_j"]:
+            fail(f"{scheme}: the fluid's energy rose from {e['start_j']} to {e['end_j']} J in a closed tank")
         # The surge reaches the right wall at about 0.45 s, so every probe has a signal to measure: a zero noise would
         # mean the metric saw a dry probe (or a constant), not a smooth pressure.
         if not min(m["temporal_noise"].values()) > 0.0:

@@ -21,7 +21,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 
-from validation import isph_io  # noqa: E402
+from validation import energy, isph_io  # noqa: E402
 
 RHO = 1000.0
 G = 9.81
@@ -71,14 +71,6 @@ def check_schema(directory):
     print(f"schema ok: {len(frames(directory))} frames")
 
 
-def fluid_energy(directory, frame):
-    """Kinetic and potential energy of a frame's fluid, as log.csv defines them (docs/output.md)."""
-    fluid = frame["kind"] == 0
-    m, u, r = frame["mass"][fluid], frame["velocity"][fluid], frame["position"][fluid]
-    g = np.array(isph_io.config_value(directory, "gravity"), dtype=float)
-    return 0.5 * np.sum(m * np.sum(u * u, axis=1)), -np.sum(m * (r @ g))
-
-
 def check_energy_columns(directory):
     """log.csv's energies are those of the particles: at the last frame's step they match the frame's fluid."""
     last = isph_io.load_frame(frames(directory)[-1], isph_io.FIELDS + ("mass",))
@@ -86,7 +78,7 @@ def check_energy_columns(directory):
     row = np.nonzero(log["step"] == last["step"])[0]
     if row.size == 0:
         return  # the frame at t = 0 has no log row
-    kinetic, potential = fluid_energy(directory, last)
+    kinetic, potential = energy.fluid_energy(directory, last)
     for name, value in (("kinetic_energy", kinetic), ("potential_energy", potential)):
         logged = log[name][row[0]]
         # 1e-9 of the total: the two sums differ only in their order of summation (and the frame's float64 data).
@@ -222,11 +214,10 @@ def check_dam_break(directory, x_wall):
     # a bounded oscillation, not a drift: measured at dx = 0.02 m, the largest excess of E over E0 is 0.16% of the
     # potential energy gravity has released by the end. The bound is 1% of it, six times that oscillation: an
     # excess beyond it is energy the scheme creates, which no wall or viscosity here can supply.
-    _, e0 = fluid_energy(directory, isph_io.load_frame(files[0], isph_io.FIELDS + ("mass",)))
-    energy = log["kinetic_energy"] + log["potential_energy"]
-    released = e0 - log["potential_energy"].min()
-    excess = (energy - e0).max()
-    print(f"energy: E0 {e0:.3f}, largest excess {excess:.3f} = {excess / released:.2%} of the {released:.3f} released")
+    budget = energy.energy_budget(directory)
+    excess, released = budget["max_excess_j"], budget["released_j"]
+    print(f"energy: E0 {budget['start_j']:.3f}, largest excess {excess:.3f} = {excess / released:.2%} of the "
+          f"{released:.3f} released")
     if not excess <= 0.01 * released:
         fail(f"the fluid's energy rose {excess:.3f} above its start, more than 1% of the {released:.3f} gravity "
              f"released: an energy source")
