@@ -1,5 +1,6 @@
 #include "io/run_outputs.hpp"
 
+#include "core/error.hpp"
 #include "io/restart.hpp"
 #include "probes/wall_forces.hpp"
 
@@ -32,13 +33,21 @@ RunOutputs<Dim>::RunOutputs(const std::string& dir, const Case& c, const Particl
       xdmf_(dir + "/particles.xmf", "frames", Dim) {
   const bool root = s.comm.is_root();
   if (restart && root) xdmf_.reset(trim_outputs_after<Dim>(dir, state));
-  probe_csv_ = CsvWriter(dir + "/probes.csv", with_time(probes_.names()), root, restart);
-  if (gauges_.size() > 0) gauge_csv_ = CsvWriter(dir + "/gauges.csv", with_time(gauges_.names()), root, restart);
-  if (has_groups_) force_csv_ = CsvWriter(dir + "/forces.csv", with_time(wall_force_columns(s)), root, restart);
-  log_csv_ = CsvWriter(dir + "/log.csv",
-                       {"step", "time", "dt", "ksp_iterations", "ksp_residual", "n_fluid", "n_surface", "step_seconds",
-                        "n_collisions", "n_wall_contacts", "kinetic_energy", "potential_energy"},
-                       root, restart);
+  // The CSV files are the root's alone: a file it cannot open, or a restart onto one with other columns, must stop
+  // every process (the root reports the reason), not leave the others waiting in the next collective.
+  std::string error;
+  try {
+    probe_csv_ = CsvWriter(dir + "/probes.csv", with_time(probes_.names()), root, restart);
+    if (gauges_.size() > 0) gauge_csv_ = CsvWriter(dir + "/gauges.csv", with_time(gauges_.names()), root, restart);
+    if (has_groups_) force_csv_ = CsvWriter(dir + "/forces.csv", with_time(wall_force_columns(s)), root, restart);
+    log_csv_ = CsvWriter(dir + "/log.csv",
+                         {"step", "time", "dt", "ksp_iterations", "ksp_residual", "n_fluid", "n_surface",
+                          "step_seconds", "n_collisions", "n_wall_contacts", "kinetic_energy", "potential_energy"},
+                         root, restart);
+  } catch (const IoError& e) {
+    error = e.what();
+  }
+  if (s.comm.any(!error.empty())) throw IoError(error.empty() ? "rank 0 could not open the CSV outputs" : error);
 }
 
 template <int Dim>

@@ -48,6 +48,20 @@ restart)
   tail -1 "$out.restart.log"
   # shellcheck disable=SC2086
   "$python" "$check" "same-$SCHEME" "$work/serial" "$work/reference" "$out" $FIELDS
+  # Only rank 0 writes the CSV files, so a restart it refuses (a log.csv with other columns) must stop every rank
+  # with the file named, and not leave the others waiting in a collective (timeout: a hang fails the test).
+  rm -rf "$out.refused" && cp -r "$out" "$out.refused"
+  sed -i '1s/,kinetic_energy,potential_energy$//' "$out.refused/log.csv"
+  set +e
+  timeout 120 "$mpiexec" --oversubscribe -np "$M" "$isph" run "$case" --restart "$out.refused" "$@" \
+    --set time.end=0.3 > "$out.refused.log" 2>&1
+  status=$?
+  set -e
+  [ "$status" -ne 0 ] || { echo "FAIL: a restart on $M rank(s) continued a log.csv with other columns"; exit 1; }
+  [ "$status" -ne 124 ] || { echo "FAIL: the refused restart on $M rank(s) hung"; exit 1; }
+  grep -q "log.csv: its columns" "$out.refused.log" ||
+    { echo "FAIL: the refused restart on $M rank(s) did not name log.csv:"; tail -20 "$out.refused.log"; exit 1; }
+  echo "a restart on $M rank(s) onto a log.csv with other columns stopped every rank, naming the file"
   ;;
 *)
   echo "unknown mode $mode"; exit 2
