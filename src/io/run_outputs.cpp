@@ -1,5 +1,8 @@
 #include "io/run_outputs.hpp"
 
+#include <exception>
+#include <string>
+
 #include "core/error.hpp"
 #include "io/restart.hpp"
 #include "probes/wall_forces.hpp"
@@ -32,11 +35,12 @@ RunOutputs<Dim>::RunOutputs(const std::string& dir, const Case& c, const Particl
       has_groups_(!s.groups.empty()),
       xdmf_(dir + "/particles.xmf", "frames", Dim) {
   const bool root = s.comm.is_root();
-  if (restart && root) xdmf_.reset(trim_outputs_after<Dim>(dir, state));
-  // The CSV files are the root's alone: a file it cannot open, or a restart onto one with other columns, must stop
-  // every process (the root reports the reason), not leave the others waiting in the next collective.
+  // The files below are the root's alone: one it cannot trim or open, or a restart onto a CSV file with other
+  // columns, must stop every process (the root reports the reason), not leave the others waiting in the next
+  // collective.
   std::string error;
   try {
+    if (restart && root) xdmf_.reset(trim_outputs_after<Dim>(dir, state));
     probe_csv_ = CsvWriter(dir + "/probes.csv", with_time(probes_.names()), root, restart);
     if (gauges_.size() > 0) gauge_csv_ = CsvWriter(dir + "/gauges.csv", with_time(gauges_.names()), root, restart);
     if (has_groups_) force_csv_ = CsvWriter(dir + "/forces.csv", with_time(wall_force_columns(s)), root, restart);
@@ -44,10 +48,10 @@ RunOutputs<Dim>::RunOutputs(const std::string& dir, const Case& c, const Particl
                          {"step", "time", "dt", "ksp_iterations", "ksp_residual", "n_fluid", "n_surface",
                           "step_seconds", "n_collisions", "n_wall_contacts", "kinetic_energy", "potential_energy"},
                          root, restart);
-  } catch (const IoError& e) {
+  } catch (const std::exception& e) {  // IoError, or std::filesystem's errors while trimming
     error = e.what();
   }
-  if (s.comm.any(!error.empty())) throw IoError(error.empty() ? "rank 0 could not open the CSV outputs" : error);
+  if (s.comm.any(!error.empty())) throw IoError(error.empty() ? "rank 0 could not prepare the outputs" : error);
 }
 
 template <int Dim>
