@@ -1,6 +1,7 @@
 #include "system/fluid_energy.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace isph {
 
@@ -16,7 +17,9 @@ FluidEnergy fluid_energy(const ParticleSystem<Dim>& s) {
     kinetic += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
     potential -= p.mass[i] * s.gravity.dot(p.position[i]);
   }
-  return {s.comm.sum(kinetic), s.comm.sum(potential)};
+  std::vector<double> sums{kinetic, potential};
+  s.comm.sum_in_place(sums);  // one reduction for both
+  return {sums[0], sums[1]};
 }
 
 template FluidEnergy fluid_energy<2>(const ParticleSystem<2>&);

@@ -2,7 +2,7 @@
 linear theory."""
 import numpy as np
 
-from . import isph_io, reference
+from . import energy, isph_io, reference
 
 G = 9.81
 DEPTH = 1.0          # still-water depth H (m)
@@ -98,8 +98,8 @@ def wave_energy(directory, rho=1000.0, length=LENGTH):
     for path in isph_io.frame_files(directory):
         f = isph_io.load_frame(path, ("position", "velocity", "kind", "mass"))
         fluid = f["kind"] == 0
-        x, u, m = f["position"][fluid], f["velocity"][fluid], f["mass"][fluid]
-        kinetic = 0.5 * float(np.sum(m * np.sum(u * u, axis=1)))
+        x = f["position"][fluid]
+        kinetic, _ = energy.fluid_energy(directory, f)
         column = np.clip((x[:, 0] / (2.0 * dx)).astype(int), 0, n_columns - 1)
         top = np.full(n_columns, -np.inf)
         np.maximum.at(top, column, x[:, 1])
