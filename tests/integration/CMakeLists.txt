@@ -149,7 +149,8 @@ isph_validation_test(standing_wave_coarse standing_wave cases/standing_wave.yaml
                      ARGS --set particle_spacing=0.02 --set time.end=3.5)
 
 # Hydrostatic tank for the full 10 s at the case's dx = 5 mm and depth 0.5 m, but 0.2 m wide instead of 1 m: pressure
-# within 1% of rho g (H - y), max speed below 1e-3 sqrt(g H), mean drift below 0.1 dx (the issue's tolerances).
+# within 0.2% of rho g (eta - y) (the ISPH-core issue; the old first-order offset, 0.87%, fails it), max speed below
+# 1e-3 sqrt(g H), mean drift below 0.1 dx (the validation issue's tolerances).
 isph_validation_test(hydrostatic_10s_narrow hydrostatic cases/hydrostatic.yaml
                      ARGS --set time.end=10 --set time.output_interval=1
                           "--set" "geometry.0.max=[0.2, 0.7]" "--set" "geometry.1.max=[0.2, 0.5]"

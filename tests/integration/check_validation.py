@@ -7,7 +7,7 @@ run_and_check.sh uses.
   check_validation.py channel DIR CASE T1 [T2 ...]   relative L2 error of the profile against the series solution
                                                      below 1% at each time T (CASE: poiseuille or couette)
   check_validation.py standing_wave DIR              period at the gauge x0 within 2% of linear theory
-  check_validation.py hydrostatic DIR H              after the last frame: pressure L2 error below 1%, max speed
+  check_validation.py hydrostatic DIR H              after the last frame: pressure L2 error below 0.2%, max speed
                                                      below 1e-3 sqrt(g H), mean particle drift below 0.1 dx
   check_validation.py progressive_level DIR...       periodic progressive wave: the mean water level over the last
                                                      period, averaged over the runs, within 0.1 dx of the still
@@ -71,10 +71,13 @@ def check_hydrostatic(directory, depth):
     print(f"hydrostatic: t = {m['time']:g} s: pressure L2 error {100 * m['l2']:.3f}% (first-order offset "
           f"{100 * hydrostatic.first_order_offset(dx, depth):.3f}%), max speed {m['max_speed_ratio']:.2e} sqrt(g H), "
           f"mean drift {m['mean_drift']:.2e} dx, max drift {m['max_drift']:.2e} dx")
-    # 1%: the issue's tolerance. With p = 0 on the top particle row the known first-order error is
-    # (dx/2) sqrt(3)/H (0.87% at dx = 5 mm, H = 0.5 m; docs/theory.md), so this holds only for dx <= 5.7 mm.
-    if not m["l2"] < 0.01:
-        fail(f"pressure L2 error {100 * m['l2']:.3f}% >= 1%")
+    # 0.2%: the ISPH-core issue's target (the validation issue asked for 1%). With p = 0 on the top particle row the
+    # error was the first-order offset (dx/2) sqrt(3)/H (0.87% at dx = 5 mm, H = 0.5 m; printed above as the
+    # reference), which 1% let through; the surface particles now carry the pressure of their depth below the
+    # interface (docs/theory.md) and the error is round-off (measured 2026-12-22: 1e-9 after 10 s, also in the full
+    # 1 m tank of tools/validate).
+    if not m["l2"] < 0.002:
+        fail(f"pressure L2 error {100 * m['l2']:.3f}% >= 0.2%")
     # 1e-3 sqrt(g H): the issue's tolerance on the largest speed of water at rest.
     if not m["max_speed_ratio"] < 1e-3:
         fail(f"max speed {m['max_speed_ratio']:.2e} sqrt(g H) >= 1e-3 sqrt(g H)")
