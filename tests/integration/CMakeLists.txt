@@ -124,13 +124,15 @@ function(isph_validation_test name check case)
   set_tests_properties(${name} PROPERTIES LABELS validation TIMEOUT 300)
 endfunction()
 
-# Poiseuille and Couette at the case files' resolution dx = L/40, short: the transient profiles of Morris et al.
-# (t = 0.0225, 0.045, 0.1125 s) within 1% of the series solution (the issue's tolerance, at the resolution it is
-# set for).
+# Poiseuille and Couette at the case files' resolution dx = L/40 with the default kernel (Wendland C2), short: the
+# transient profiles of Morris et al. (t = 0.0225, 0.045, 0.1125 s) within 0.5% of the series solution, the
+# ISPH-core issue's target for the default kernel (the validation issue asked for 1%). Measured 2026-12-22: 0.33,
+# 0.24, 0.20% (Poiseuille), 0.17, 0.11, 0.06% (Couette); the Laplacian without its lattice factor (c = 0.963,
+# docs/theory.md) made the steady Poiseuille profile 4.05% off.
 isph_validation_test(poiseuille_transient channel cases/poiseuille.yaml
-                     ARGS --set time.end=0.1125 CHECK_ARGS "poiseuille 0.0225 0.045 0.1125")
+                     ARGS --set time.end=0.1125 CHECK_ARGS "poiseuille 0.005 0.0225 0.045 0.1125")
 isph_validation_test(couette_transient channel cases/couette.yaml
-                     ARGS --set time.end=0.1125 CHECK_ARGS "couette 0.0225 0.045 0.1125")
+                     ARGS --set time.end=0.1125 CHECK_ARGS "couette 0.005 0.0225 0.045 0.1125")
 
 # The steady state (t = 1 s) on a coarse lattice, dx = L/20, with the same 1% tolerance: the layout of the case
 # files scaled to dx (tools/validation/channel.py, resolution_overrides(20): period 10 dx, plates 3 layers).
@@ -139,9 +141,9 @@ set(isph_channel_l20 --set particle_spacing=5e-05 "--set" "domain.max=[0.0005, 1
     "--set" "geometry.1.min=[0.0, 0.001]" "--set" "geometry.1.max=[0.0005, 0.00115]"
     "--set" "geometry.2.max=[0.0005, 0.001]")
 isph_validation_test(poiseuille_steady_coarse channel cases/poiseuille.yaml
-                     ARGS ${isph_channel_l20} CHECK_ARGS "poiseuille 1.0")
+                     ARGS ${isph_channel_l20} CHECK_ARGS "poiseuille 0.01 1.0")
 isph_validation_test(couette_steady_coarse channel cases/couette.yaml
-                     ARGS ${isph_channel_l20} CHECK_ARGS "couette 1.0")
+                     ARGS ${isph_channel_l20} CHECK_ARGS "couette 0.01 1.0")
 
 # Standing wave at twice the case's spacing (dx = 0.02 m, 5000 particles) for three linear periods: the period at
 # the wall gauge within 2% of linear theory (the issue's tolerance).

@@ -4,8 +4,9 @@
 docs/validation.md measure the same thing. The argument order (check, output directory, ...) is the one
 run_and_check.sh uses.
 
-  check_validation.py channel DIR CASE T1 [T2 ...]   relative L2 error of the profile against the series solution
-                                                     below 1% at each time T (CASE: poiseuille or couette)
+  check_validation.py channel DIR CASE TOL T1 [T2 ...]  relative L2 error of the profile against the series
+                                                     solution below TOL (a fraction) at each time T (CASE:
+                                                     poiseuille or couette)
   check_validation.py standing_wave DIR              period at the gauge x0 within 2% of linear theory
   check_validation.py hydrostatic DIR H              after the last frame: pressure L2 error below 0.2%, max speed
                                                      below 1e-3 sqrt(g H), mean particle drift below 0.1 dx
@@ -30,15 +31,17 @@ def fail(message):
     sys.exit(1)
 
 
-def check_channel(case, directory, times):
+def check_channel(case, directory, times, tolerance):
     rows = channel.errors(case, directory, times)
     for r in rows:
         print(f"{case}: t = {r['time']:g} s: relative L2 error {100 * r['l2']:.3f}%, max |v_y| {r['max_vy']:.2e} "
               f"of the reference speed, max vertical displacement {r['max_dy']:.2e} dx")
     for r in rows:
-        # 1%: the validation issue's acceptance tolerance for the velocity profiles (Morris et al. 1997 set-up).
-        if not r["l2"] < 0.01:
-            fail(f"{case}: relative L2 error {100 * r['l2']:.3f}% >= 1% at t = {r['time']:g} s")
+        # The tolerance is the caller's (tests/integration/CMakeLists.txt): 1%, the validation issue's acceptance
+        # tolerance for the velocity profiles (Morris et al. 1997 set-up), or 0.5%, the ISPH-core issue's target for
+        # the default kernel at the case files' resolution L/40.
+        if not r["l2"] < tolerance:
+            fail(f"{case}: relative L2 error {100 * r['l2']:.3f}% >= {100 * tolerance:g}% at t = {r['time']:g} s")
         # The flow must stay parallel: a vertical velocity of 1% of the flow speed would be a broken wall or
         # pressure solve (measured: below 2e-3 at L/10 .. L/80, docs/validation.md).
         if not r["max_vy"] < 0.01:
@@ -120,7 +123,7 @@ def check_progressive_level(directories, p=waves.PROGRESSIVE):
 if __name__ == "__main__":
     what = sys.argv[1]
     if what == "channel":
-        check_channel(sys.argv[3], sys.argv[2], [float(t) for t in sys.argv[4:]])
+        check_channel(sys.argv[3], sys.argv[2], [float(t) for t in sys.argv[5:]], float(sys.argv[4]))
     elif what == "standing_wave":
         check_standing_wave(sys.argv[2])
     elif what == "hydrostatic":
