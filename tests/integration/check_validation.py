@@ -7,7 +7,8 @@ run_and_check.sh uses.
   check_validation.py channel DIR CASE TOL T1 [T2 ...]  relative L2 error of the profile against the series
                                                      solution below TOL (a fraction) at each time T (CASE:
                                                      poiseuille or couette)
-  check_validation.py standing_wave DIR              period at the gauge x0 within 2% of linear theory
+  check_validation.py standing_wave DIR              period at the gauge x0 within 2% of second-order theory,
+                                                     interior mean kernel sum within 0.5% of its start
   check_validation.py hydrostatic DIR H              after the last frame: pressure L2 error below 0.2%, max speed
                                                      below 1e-3 sqrt(g H), mean particle drift below 0.1 dx
   check_validation.py progressive_level DIR...       periodic progressive wave: the mean water level over the last
@@ -23,7 +24,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 
-from validation import channel, hydrostatic, isph_io, reference, standing_wave, waves  # noqa: E402
+from validation import channel, hydrostatic, isph_io, reference, standing_wave, targets, waves  # noqa: E402
 
 
 def fail(message):
@@ -63,6 +64,14 @@ def check_standing_wave(directory):
     # amplitude (ka = 0.31 lengthens it by 1.24% over linear theory, which the 2% against linear theory hid).
     if not abs(error) < 0.02:
         fail(f"period {T:.4f} s differs from second-order theory {T2:.4f} s by {100 * error:+.2f}% (>= 2%)")
+    drift = targets.kernel_sum_drift(directory)
+    print(f"standing wave: interior mean kernel sum {drift['first']:.4f} -> {drift['last']:.4f} at "
+          f"t = {drift['time']:g} s ({100 * drift['drift']:+.3f}%)")
+    # 0.5%: the ISPH-core issue's target for the interior kernel sum (the fluid's volume held). Without a volume
+    # term in the pressure equation it grew 1.9% in 6 s at this spacing (the review, dx = 0.02 m); measured
+    # 2026-12-22: +0.06% over 3.5 s here, +0.04% over 11.5 s at dx = 0.01 m (docs/validation.md).
+    if not abs(drift["drift"]) < 0.005:
+        fail(f"the interior mean kernel sum drifts {100 * drift['drift']:+.3f}% (tolerance 0.5%)")
 
 
 def check_hydrostatic(directory, depth):
