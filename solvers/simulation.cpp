@@ -222,6 +222,7 @@ class Simulation {
     system_.distribute();
     state_ = frame.state;
     state_.checkpoint = false;
+    reschedule(state_, case_.time.output_interval, case_.output.probe_interval);
     start_time_ = state_.time;
     restart_from_ = path;
   }
