@@ -10,8 +10,11 @@
 //
 // Why ISPH needs it: the projection enforces a divergence-free velocity but never corrects positions, and on
 // disordered particle sets its discrete projection operator is not a contraction; clustered particles and
-// particles entering a wall then feed spurious pressure peaks that grow (docs/theory.md, "stability"). The
-// collision step acts only on those pairs and leaves a regular flow untouched.
+// particles entering a wall then feed spurious pressure peaks that grow (docs/theory.md, "stability"). It is not a
+// rarely used safety net (measured, docs/theory.md "Collisions cannot be turned off" and "The collision distance
+// carries the pressure's smoothness"): it acts on 1.2% of the fluid particles per step in the dam break at dx = 5 mm
+// (0.3% at 2.5 mm), the standing wave blows up without it, and with d_c = 0.7 dx instead of 0.8 the collisions fall
+// tenfold but the wall probes' pressure is two to five times as noisy.
 #include <cstdint>
 #include <vector>
 
