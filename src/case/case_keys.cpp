@@ -181,8 +181,8 @@ void declare_keys(V& v, Case& c) {
             "C_i > C0, which the truncation cannot cause, so such a particle is compressed for certain; "
             "`none` (the default): no source in the band. With `none` the surface layer compacts (no other term "
             "holds its spacing): a periodic progressive wave's mean level sinks 0.33 dx (mean after 1 s of a 12 s "
-            "run), and a piston "
-            "wave loses 17-25% of its height over four wavelengths against 6-13% with `compression`; "
+            "run), and a piston wave loses 17-25% of its height over four wavelengths against 6-13% with "
+            "`compression`; "
             "`compression` makes a standing wave grow twice as fast and a dam break's particles diverge faster "
             "between runs, so it is not the default (docs/theory.md, \"The surface band\")."},
            c.pressure_solver.surface_band, {"compression", "none"});

@@ -491,11 +491,11 @@ Scene<Dim> build_scene(const Case& c) {
   }
 
   // Polyline walls carve the fluid: a fluid particle whose centre lies on the solid side of the line is removed (a
-  // lattice cell is fluid when its centre is). The kept particles then
-  // hold the volume on the fluid side of the line, on average over the line, whatever its slope. (Removing the
-  // particles closer than dx/2 as well, as before 2026-12-22, left a saw-tooth of empty triangles under every
-  // sloping line, dx/2 times its length: 0.02 m^2 under the solitary case's beach, a 2.3 mm drop of the whole
-  // flume's level that ran off the beach as a depression wave; docs/validation.md.)
+  // lattice cell is fluid when its centre is). The kept particles then hold the volume on the fluid side of the line,
+  // on average over the line, whatever its slope. (Removing the particles closer than dx/2 as well, as before
+  // 2026-12-22, left a saw-tooth of empty triangles under every sloping line, dx/2 times its length: 0.02 m^2 under the
+  // solitary case's beach, a 2.3 mm drop of the whole flume's level that ran off the beach as a depression wave;
+  // docs/validation.md.)
   if constexpr (Dim == 2) {
     std::vector<char> keep(p.size(), 1);
     bool carved = false;

@@ -30,10 +30,7 @@ inline void reschedule(RunState& state, double output_interval, double probe_int
   const double multiples = state.next_output / output_interval;
   const bool on_schedule = state.next_output > t + tiny && state.next_output <= t + output_interval + tiny &&
                            std::abs(multiples - std::round(multiples)) < 1e-6;
-  if (!on_schedule) {
-    double k = std::floor((t + tiny) / output_interval) + 1.0;
-    state.next_output = k * output_interval;
-  }
+  if (!on_schedule) state.next_output = (std::floor((t + tiny) / output_interval) + 1.0) * output_interval;
   state.next_probe = std::min(state.next_probe, t + probe_interval);
 }
 
